@@ -78,6 +78,10 @@ constexpr auto kSchema = std::to_array<SchemaEntry>({
     {"shifting", Shape::Map},
     {"shifting.enabled", Shape::Scalar},
     {"shifting.coefficient", Shape::Scalar},
+    {"boundary", Shape::Map},
+    {"boundary.interpolation", Shape::Scalar},
+    {"boundary.pressure", Shape::Scalar},
+    {"boundary.repulsion", Shape::Scalar},
     {"output", Shape::Map},
     {"output.interval", Shape::Scalar},
     {"output.particles", Shape::Scalar},
@@ -95,6 +99,15 @@ constexpr auto kSchema = std::to_array<SchemaEntry>({
     {"geometry.walls.#.max", Shape::Vector},
     {"geometry.walls.#.layers", Shape::Scalar},
     {"geometry.walls.#.open_top", Shape::Scalar},
+    {"geometry.walls.#.slip", Shape::Scalar},
+    {"geometry.walls.#.motion", Shape::Map},
+    {"geometry.walls.#.motion.type", Shape::Scalar},
+    {"geometry.walls.#.motion.velocity", Shape::Vector},
+    {"geometry.walls.#.motion.table", Shape::List},
+    {"geometry.walls.#.motion.table.#", Shape::Vector},
+    {"geometry.walls.#.motion.start", Shape::Scalar},
+    {"geometry.walls.#.motion.direction", Shape::Vector},
+    {"geometry.walls.#.motion.acceleration", Shape::Scalar},
     {"probes", Shape::List},
     {"probes.#", Shape::Map},
     {"probes.#.name", Shape::Scalar},
@@ -102,6 +115,7 @@ constexpr auto kSchema = std::to_array<SchemaEntry>({
     {"probes.#.at", Shape::Vector},
     {"probes.#.origin", Shape::Scalar},
     {"probes.#.x", Shape::Scalar},
+    {"probes.#.component", Shape::Scalar},
 });
 
 std::string join_path(std::string_view parent, std::string_view key) {
@@ -266,10 +280,30 @@ constexpr auto kWallTypes = std::to_array<Choice<WallSpec::Type>>({
     {"box", WallSpec::Type::Box},
     {"tank", WallSpec::Type::Tank},
 });
+constexpr auto kMotionTypes = std::to_array<Choice<WallMotion::Type>>({
+    {"fixed", WallMotion::Type::Fixed},
+    {"velocity", WallMotion::Type::Velocity},
+    {"table", WallMotion::Type::Table},
+    {"free_fall", WallMotion::Type::FreeFall},
+});
+constexpr auto kInterpolations = std::to_array<Choice<MarkerInterpolation>>({
+    {"linear", MarkerInterpolation::Linear},
+    {"shepard", MarkerInterpolation::Shepard},
+});
+constexpr auto kWallPressures = std::to_array<Choice<WallPressure>>({
+    {"extrapolation", WallPressure::Extrapolation},
+    {"marker", WallPressure::Marker},
+});
 constexpr auto kProbeTypes = std::to_array<Choice<ProbeSpec::Type>>({
     {"pressure", ProbeSpec::Type::Pressure},
     {"front", ProbeSpec::Type::Front},
     {"height", ProbeSpec::Type::Height},
+    {"velocity", ProbeSpec::Type::Velocity},
+});
+constexpr auto kComponents = std::to_array<Choice<int>>({
+    {"x", 0},
+    {"y", 1},
+    {"z", 2},
 });
 
 template <class E, std::size_t N>
@@ -691,6 +725,87 @@ void read_pressure(const Reader& r, const MapView& root, Scene& s) {
       std::string(m->choice("pc_type", kPcTypes, std::string_view{"hypre"}));
 }
 
+void read_boundary(const Reader& r, const MapView& root, Scene& s) {
+  s.boundary = BoundaryParams{};
+  const auto m = section(r, root, "boundary");
+  if (!m) return;
+  s.boundary.interpolation =
+      m->choice("interpolation", kInterpolations, MarkerInterpolation::Linear);
+  s.boundary.repulsion = m->boolean("repulsion", true);
+  s.boundary.pressure = m->choice("pressure", kWallPressures, WallPressure::Extrapolation);
+}
+
+/// A wall's prescribed motion (boundary/wall_motion.hpp); the free fall defaults to |g| against
+/// gravity.
+WallMotion read_motion(const Reader& r, const MapView& wall, const Scene& s) {
+  WallMotion mo;
+  const auto it = wall.get("motion");
+  if (!it) return mo;
+  const MapView m(r, *it);
+  m.allow_schema("geometry.walls.#.motion");
+  const int dim = s.dimension;
+  mo.type = r.choice(m.need("type"), kMotionTypes);
+  const std::string variant = "a '" + std::string(name_of(kMotionTypes, mo.type)) + "' motion";
+  switch (mo.type) {
+    case WallMotion::Type::Fixed: {
+      constexpr auto keys = std::to_array<std::string_view>({"type"});
+      m.restrict_to(keys, variant);
+      break;
+    }
+    case WallMotion::Type::Velocity: {
+      constexpr auto keys = std::to_array<std::string_view>({"type", "velocity"});
+      m.restrict_to(keys, variant);
+      mo.velocity = r.vector(m.need("velocity"), dim);
+      break;
+    }
+    case WallMotion::Type::Table: {
+      constexpr auto keys = std::to_array<std::string_view>({"type", "table"});
+      m.restrict_to(keys, variant);
+      const Item table = m.need("table");
+      for (const Item& row : r.list(table)) {
+        const auto cells = r.list(row);
+        if (cells.size() != static_cast<std::size_t>(dim + 1))
+          r.fail(row, "expected a row of " + std::to_string(dim + 1) +
+                          " numbers [t, displacement...], got " + std::to_string(cells.size()));
+        std::array<double, 4> v{0, 0, 0, 0};
+        for (std::size_t c = 0; c < cells.size(); ++c) v[c] = r.number(cells[c]);
+        if (!mo.table.empty() && !(v[0] > mo.table.back()[0]))
+          r.fail(cells[0], "table times must increase (" + fmt(v[0]) + " after " +
+                               fmt(mo.table.back()[0]) + ")");
+        mo.table.push_back(v);
+      }
+      if (mo.table.empty()) r.fail(table, "a motion table needs at least one row");
+      break;
+    }
+    case WallMotion::Type::FreeFall: {
+      constexpr auto keys =
+          std::to_array<std::string_view>({"type", "start", "direction", "acceleration"});
+      m.restrict_to(keys, variant);
+      mo.start = m.number("start", 0.0, kNonNegative);
+      double g = 0.0;
+      for (int d = 0; d < dim; ++d) g += s.fluid.gravity[d] * s.fluid.gravity[d];
+      g = std::sqrt(g);
+      mo.acceleration = m.number("acceleration", g, kPositive);
+      Vec3 dir{0, 0, 0};
+      if (const auto di = m.get("direction")) {
+        dir = r.vector(*di, dim);
+      } else {
+        for (int d = 0; d < dim; ++d) dir[d] = g > 0.0 ? -s.fluid.gravity[d] : (d == dim - 1);
+      }
+      double n = 0.0;
+      for (int d = 0; d < dim; ++d) n += dir[d] * dir[d];
+      n = std::sqrt(n);
+      if (!(n > 0.0))
+        r.fail(m.get("direction") ? *m.get("direction") : m.item(),
+               "the free-fall direction must be a non-zero vector");
+      for (int d = 0; d < dim; ++d) dir[d] /= n;
+      mo.direction = dir;
+      break;
+    }
+  }
+  return mo;
+}
+
 void read_shifting(const Reader& r, const MapView& root, Scene& s) {
   s.shifting = ShiftingParams{};
   const auto m = section(r, root, "shifting");
@@ -738,7 +853,8 @@ void read_geometry(const Reader& r, const MapView& root, Scene& s) {
       WallSpec wall;
       wall.type = r.choice(m.need("type"), kWallTypes);
       if (wall.type == WallSpec::Type::Box) {
-        constexpr auto keys = std::to_array<std::string_view>({"type", "min", "max"});
+        constexpr auto keys =
+            std::to_array<std::string_view>({"type", "min", "max", "slip", "motion"});
         m.restrict_to(keys, "a 'box' wall");
       }
       wall.min = r.vector(m.need("min"), dim);
@@ -747,6 +863,8 @@ void read_geometry(const Reader& r, const MapView& root, Scene& s) {
       check_box(r, max_item, wall.min, wall.max, dim);
       wall.layers = m.integer("layers", 3, 1);
       wall.open_top = m.boolean("open_top", true);
+      wall.slip = m.number("slip", 0.0, kUnit);
+      wall.motion = read_motion(r, m, s);
       // Every wall particle must lie in the domain: a tank's layers stand outside [min, max].
       Vec3 outer_lo = wall.min, outer_hi = wall.max;
       if (wall.type == WallSpec::Type::Tank) {
@@ -806,6 +924,19 @@ void read_probes(const Reader& r, const MapView& root, Scene& s) {
         check_inside(r, at, probe.at, s.domain, dim);
         break;
       }
+      case ProbeSpec::Type::Velocity: {
+        constexpr auto keys = std::to_array<std::string_view>({"name", "type", "at", "component"});
+        m.restrict_to(keys, "a 'velocity' probe");
+        const Item at = m.need("at");
+        probe.at = r.vector(at, dim);
+        check_inside(r, at, probe.at, s.domain, dim);
+        const Item c = m.need("component");
+        probe.component = r.choice(c, kComponents);
+        if (probe.component >= dim)
+          r.fail(c, "component " + std::string(name_of(kComponents, probe.component)) +
+                        " does not exist in " + std::to_string(dim) + "D");
+        break;
+      }
       case ProbeSpec::Type::Front: {
         constexpr auto keys = std::to_array<std::string_view>({"name", "type", "origin"});
         m.restrict_to(keys, "a 'front' probe");
@@ -850,6 +981,7 @@ Scene build_scene(const Reader& r, const Item& root_item, const std::string& sou
   read_time(r, root, s);
   read_pressure(r, root, s);
   read_shifting(r, root, s);
+  read_boundary(r, root, s);
   read_output(r, root, s);
   read_geometry(r, root, s);
   read_probes(r, root, s);
@@ -1085,6 +1217,10 @@ std::string scene_to_yaml(const Scene& s) {
   o << "shifting:\n";
   o << "  enabled: " << yes_no(s.shifting.enabled) << "\n";
   o << "  coefficient: " << fmt(s.shifting.coefficient) << "\n";
+  o << "boundary:\n";
+  o << "  interpolation: " << name_of(kInterpolations, s.boundary.interpolation) << "\n";
+  o << "  repulsion: " << yes_no(s.boundary.repulsion) << "\n";
+  o << "  pressure: " << name_of(kWallPressures, s.boundary.pressure) << "\n";
   o << "output:\n";
   o << "  interval: " << fmt(s.output.interval) << "\n";
   o << "  particles: " << yes_no(s.output.particles) << "\n";
@@ -1105,6 +1241,30 @@ std::string scene_to_yaml(const Scene& s) {
       o << "      layers: " << w.layers << "\n";
       o << "      open_top: " << yes_no(w.open_top) << "\n";
     }
+    o << "      slip: " << fmt(w.slip) << "\n";
+    const auto& mo = w.motion;
+    o << "      motion:\n";
+    o << "        type: " << name_of(kMotionTypes, mo.type) << "\n";
+    switch (mo.type) {
+      case WallMotion::Type::Fixed:
+        break;
+      case WallMotion::Type::Velocity:
+        o << "        velocity: " << vec(mo.velocity, dim) << "\n";
+        break;
+      case WallMotion::Type::Table:
+        o << "        table:\n";
+        for (const auto& row : mo.table) {
+          o << "          - [" << fmt(row[0]);
+          for (int d = 0; d < dim; ++d) o << ", " << fmt(row[static_cast<std::size_t>(d) + 1]);
+          o << "]\n";
+        }
+        break;
+      case WallMotion::Type::FreeFall:
+        o << "        start: " << fmt(mo.start) << "\n";
+        o << "        direction: " << vec(mo.direction, dim) << "\n";
+        o << "        acceleration: " << fmt(mo.acceleration) << "\n";
+        break;
+    }
   }
   o << "probes:" << (s.probes.empty() ? " []" : "") << "\n";
   for (const auto& p : s.probes) {
@@ -1113,6 +1273,10 @@ std::string scene_to_yaml(const Scene& s) {
     switch (p.type) {
       case ProbeSpec::Type::Pressure:
         o << "    at: " << vec(p.at, dim) << "\n";
+        break;
+      case ProbeSpec::Type::Velocity:
+        o << "    at: " << vec(p.at, dim) << "\n";
+        o << "    component: " << name_of(kComponents, p.component) << "\n";
         break;
       case ProbeSpec::Type::Front:
         o << "    origin: " << fmt(p.origin) << "\n";

@@ -2,7 +2,9 @@
 
 #include <petscksp.h>
 
+#include <algorithm>
 #include <array>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -55,6 +57,7 @@ struct PpeSolver::Impl {
   PetscInt n_local = -1;
   PetscInt n_global = -1;
   bool last_symmetric = false;
+  bool last_singular = false;
   bool configured = false;
 
   ~Impl() {
@@ -64,9 +67,14 @@ struct PpeSolver::Impl {
     if (ksp) KSPDestroy(&ksp);
   }
 
-  void configure(bool symmetric) {
-    const std::string ksp_type =
-        !params.ksp_type.empty() ? params.ksp_type : (symmetric ? "cg" : "bcgs");
+  /// Default Krylov method: CG for a symmetric matrix, BiCGStab otherwise, GMRES for a singular
+  /// nonsymmetric one (BiCGStab diverges on it: its right-hand side is not orthogonal to the
+  /// constants, the left null vector of a nonsymmetric matrix differs).
+  void configure(bool symmetric, bool singular) {
+    const std::string ksp_type = !params.ksp_type.empty() ? params.ksp_type
+                                 : symmetric              ? "cg"
+                                 : singular               ? "gmres"
+                                                          : "bcgs";
     check(KSPSetType(ksp, ksp_type.c_str()), "KSPSetType");
     PC pc = nullptr;
     check(KSPGetPC(ksp, &pc), "KSPGetPC");
@@ -87,6 +95,7 @@ struct PpeSolver::Impl {
     check(KSPSetInitialGuessNonzero(ksp, PETSC_TRUE), "KSPSetInitialGuessNonzero");
     check(KSPSetFromOptions(ksp), "KSPSetFromOptions");
     last_symmetric = symmetric;
+    last_singular = singular;
     configured = true;
   }
 };
@@ -99,6 +108,14 @@ PpeSolver::PpeSolver(MPI_Comm comm, const PpeParams& params) : impl_(std::make_u
 }
 
 PpeSolver::~PpeSolver() = default;
+
+namespace {
+std::string fmt_g(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.3g", v);
+  return b;
+}
+}  // namespace
 
 SolveStats PpeSolver::solve(const LinearSystem& sys, std::span<double> xsol) {
   auto& m = *impl_;
@@ -142,6 +159,12 @@ SolveStats PpeSolver::solve(const LinearSystem& sys, std::span<double> xsol) {
   check(MatAssemblyBegin(m.A, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");
   check(MatAssemblyEnd(m.A, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
   if (sys.symmetric) check(MatSetOption(m.A, MAT_SYMMETRIC, PETSC_TRUE), "MatSetOption");
+  if (sys.constant_null_space) {
+    MatNullSpace ns = nullptr;
+    check(MatNullSpaceCreate(m.comm, PETSC_TRUE, 0, nullptr, &ns), "MatNullSpaceCreate");
+    check(MatSetNullSpace(m.A, ns), "MatSetNullSpace");
+    check(MatNullSpaceDestroy(&ns), "MatNullSpaceDestroy");
+  }
 
   // Collective decision: a rank whose own row count did not change must still take part.
   int changed = (m.n_local != n || m.n_global != N) ? 1 : 0, any_changed = 0;
@@ -168,7 +191,9 @@ SolveStats PpeSolver::solve(const LinearSystem& sys, std::span<double> xsol) {
   double t1 = MPI_Wtime();
   st.assembly_seconds = t1 - t0;
 
-  if (!m.configured || m.last_symmetric != sys.symmetric) m.configure(sys.symmetric);
+  if (!m.configured || m.last_symmetric != sys.symmetric ||
+      m.last_singular != sys.constant_null_space)
+    m.configure(sys.symmetric, sys.constant_null_space);
   PetscLogEventBegin(events().setup, 0, 0, 0, 0);
   check(KSPSetOperators(m.ksp, m.A, m.A), "KSPSetOperators");
   check(KSPSetUp(m.ksp), "KSPSetUp");
@@ -203,10 +228,17 @@ SolveStats PpeSolver::solve(const LinearSystem& sys, std::span<double> xsol) {
   check(VecGetArrayRead(m.x, &ra), "VecGetArrayRead");
   for (PetscInt i = 0; i < n; ++i) xsol[static_cast<std::size_t>(i)] = ra[i];
   check(VecRestoreArrayRead(m.x, &ra), "VecRestoreArrayRead");
-  if (reason < 0)
+  // GMRES and BiCGStab report a breakdown when the residual vanishes exactly (a zero right-hand
+  // side): that is convergence.
+  PetscReal bnorm = 0;
+  check(VecNorm(m.b, NORM_2, &bnorm), "VecNorm");
+  if (reason == KSP_DIVERGED_BREAKDOWN && rn <= std::max(m.params.rtol * bnorm, m.params.atol))
+    st.reason = static_cast<int>(KSP_CONVERGED_ATOL);
+  else if (reason < 0)
     throw RunError("PPE did not converge: KSP reason " + std::to_string(static_cast<int>(reason)) +
                    " (" + KSPConvergedReasons[reason] + ") after " + std::to_string(its) +
-                   " iterations, residual norm " + std::to_string(rn));
+                   " iterations, residual norm " + fmt_g(rn) + " (right-hand side norm " +
+                   fmt_g(bnorm) + ")");
   return st;
 }
 

@@ -73,15 +73,16 @@ Particles<D> generate_particles(MPI_Comm comm, const Scene& scene) {
   for (std::size_t w = 0; w < scene.walls.size(); ++w) {
     const auto& ws = scene.walls[w];
     const Vec<D> lo = to_vec<D>(ws.min), hi = to_vec<D>(ws.max);
+    const Vec<D> v0 = to_vec<D>(ws.motion.at(0.0).velocity);
     if (ws.type == WallSpec::Type::Box) {
-      emit_lattice(Lattice<D>(lo, hi, d0), Kind::Wall, static_cast<std::int32_t>(w), Vec<D>::Zero(),
+      emit_lattice(Lattice<D>(lo, hi, d0), Kind::Wall, static_cast<std::int32_t>(w), v0,
                    [](const Vec<D>&) { return true; });
     } else {
       const double t = ws.layers * d0;
       Vec<D> olo = lo.array() - t, ohi = hi.array() + t;
       if (ws.open_top) ohi[D - 1] = hi[D - 1];
-      emit_lattice(Lattice<D>(olo, ohi, d0), Kind::Wall, static_cast<std::int32_t>(w),
-                   Vec<D>::Zero(), [&](const Vec<D>& p) {
+      emit_lattice(Lattice<D>(olo, ohi, d0), Kind::Wall, static_cast<std::int32_t>(w), v0,
+                   [&](const Vec<D>& p) {
                      for (int k = 0; k < D; ++k) {
                        const bool open = ws.open_top && k == D - 1;
                        if (p[k] < lo[k] || (!open && p[k] > hi[k])) return true;
@@ -95,6 +96,22 @@ Particles<D> generate_particles(MPI_Comm comm, const Scene& scene) {
 }
 
 template <int D>
+WallSet<D> wall_set(const Scene& scene) {
+  WallSet<D> set;
+  for (const auto& w : scene.walls) {
+    WallShape<D> s;
+    s.type = w.type == WallSpec::Type::Box ? WallShape<D>::Type::Box : WallShape<D>::Type::Tank;
+    s.lo = to_vec<D>(w.min);
+    s.hi = to_vec<D>(w.max);
+    s.thickness = w.layers * scene.particles.spacing;
+    s.open_top = w.open_top;
+    s.periodic = scene.domain.periodic;
+    set.shapes.push_back(s);
+  }
+  return set;
+}
+
+template <int D>
 ParticleCounts count_particles(MPI_Comm comm, const Particles<D>& p) {
   std::array<std::int64_t, 3> local{0, 0, 0}, global{0, 0, 0};
   for (std::size_t i = 0; i < p.n_owned; ++i) ++local[static_cast<std::size_t>(p.kind[i])];
@@ -104,6 +121,8 @@ ParticleCounts count_particles(MPI_Comm comm, const Particles<D>& p) {
 
 template Particles<2> generate_particles<2>(MPI_Comm, const Scene&);
 template Particles<3> generate_particles<3>(MPI_Comm, const Scene&);
+template WallSet<2> wall_set<2>(const Scene&);
+template WallSet<3> wall_set<3>(const Scene&);
 template ParticleCounts count_particles<2>(MPI_Comm, const Particles<2>&);
 template ParticleCounts count_particles<3>(MPI_Comm, const Particles<3>&);
 

@@ -11,6 +11,7 @@
 #include <numeric>
 #include <sstream>
 
+#include "sisph/boundary/wall_pressure.hpp"
 #include "sisph/core/error.hpp"
 #include "sisph/core/mpi.hpp"
 #include "sisph/domain/domain.hpp"
@@ -97,6 +98,10 @@ struct Simulation<D>::Impl {
   double lap_volume;   ///< V times the lattice normalisation of the Laplacian (docs/method.md)
   double grad_volume;  ///< V times the lattice normalisation of gradient and divergence
   double repulsion_strength;  ///< D of the wall repulsion [m^2/s^2]
+  double marker_reach;        ///< wall particles deeper than this have no marker
+  WallSet<D> walls0;          ///< wall geometry at t = 0 (indexed by particle tag)
+  MarkerStencil<D> markers;   ///< virtual markers of this step (built with the neighbour list)
+  BoundaryCounts boundary_counts;
   Vec<D> gravity;
   Particles<D> P;
   Halo<D> halo;
@@ -142,6 +147,8 @@ struct Simulation<D>::Impl {
     for (const auto& fb : scene.fluid_blocks)
       height = std::max(height, fb.max[D - 1] - fb.min[D - 1]);
     repulsion_strength = 2.0 * gravity.norm() * height;
+    marker_reach = support;
+    walls0 = wall_set<D>(scene);
     P = generate_particles<D>(comm, scene);
     domain.migrate(P);
     initial_counts = count_particles<D>(comm, P);
@@ -162,10 +169,42 @@ struct Simulation<D>::Impl {
         return key[a] != key[b] ? key[a] < key[b] : P.gid[a] < P.gid[b];
       });
       P.for_each_field([&](auto& a) { permute(a, perm); });
-      halo = domain.build_halo(P, support);
+      // A marker lies up to 2 reach inside the fluid and interpolates from a support around it.
+      halo = domain.build_halo(P, walls0.shapes.empty() ? support : support + 2.0 * marker_reach);
     }
     PhaseTimer timer(times.neighbours, step_events().neighbours);
     nl = build_neighbour_list<D>(std::span<const Vec<D>>(P.x), P.n_owned, support);
+    with_kernel<D>(kernel, [&](const auto& k) {
+      markers =
+          build_marker_stencil<D>(std::span<const Vec<D>>(P.x), std::span<const Kind>(P.kind),
+                                  std::span<const std::int32_t>(P.tag), P.n_owned, walls_at(t), k,
+                                  volume, marker_reach, scene.boundary.interpolation);
+    });
+  }
+
+  /// Wall geometry at time tt (each wall displaced by its motion).
+  [[nodiscard]] WallSet<D> walls_at(double tt) const {
+    WallSet<D> w = walls0;
+    for (std::size_t i = 0; i < w.shapes.size(); ++i)
+      w.shapes[i] = w.shapes[i].translated(to_vec<D>(scene.walls[i].motion.at(tt).displacement));
+    return w;
+  }
+
+  /// Velocity, acceleration and slip of every wall at time tt.
+  [[nodiscard]] std::vector<WallState<D>> wall_states(double tt) const {
+    std::vector<WallState<D>> st;
+    for (const auto& w : scene.walls) {
+      const auto m = w.motion.at(tt);
+      st.push_back({to_vec<D>(m.velocity), to_vec<D>(m.acceleration), w.slip});
+    }
+    return st;
+  }
+
+  /// Field u with the owned wall entries from their markers, then refreshed on the ghosts.
+  void marker_velocity(std::vector<Vec<D>>& u, std::span<const WallState<D>> state) {
+    apply_marker_velocity<D>(markers, std::span<const Kind>(P.kind),
+                             std::span<const std::int32_t>(P.tag), state, std::span<Vec<D>>(u));
+    halo.gather(u);
   }
 
   double choose_dt() {
@@ -194,6 +233,16 @@ struct Simulation<D>::Impl {
     const std::size_t n = P.n_owned, nall = P.size();
     const auto x = std::span<const Vec<D>>(P.x);
     const double nu = scene.fluid.viscosity;
+    const auto now = wall_states(t), next = wall_states(t + dt);
+    // Rigid displacement of each wall over the step.
+    std::vector<Vec<D>> wall_step;
+    for (const auto& w : scene.walls)
+      wall_step.push_back(to_vec<D>(w.motion.at(t + dt).displacement) -
+                          to_vec<D>(w.motion.at(t).displacement));
+    auto wall_shift = [&](std::size_t i) -> Vec<D> {
+      const auto tg = static_cast<std::size_t>(P.tag[i]);
+      return tg < wall_step.size() ? wall_step[tg] : Vec<D>::Zero();
+    };
 
     // Predictor: u* = u + dt (nu lap u + g) [+ eddy viscosity], walls keep their own velocity.
     std::vector<Vec<D>> us(nall, Vec<D>::Zero());
@@ -209,7 +258,10 @@ struct Simulation<D>::Impl {
           if (P.kind[i] == Kind::Fluid) mu[i] = nu + smagorinsky_viscosity<D>(grad[i], cs_d);
         halo.gather(mu);
       }
-      const auto lap = laplacian<D, K, Vec<D>>(nl, x, k, lap_volume, std::span<const Vec<D>>(P.v),
+      // Wall velocities from the markers: the no-slip / slip condition of the viscous term.
+      std::vector<Vec<D>> vm(P.v);
+      marker_velocity(vm, now);
+      const auto lap = laplacian<D, K, Vec<D>>(nl, x, k, lap_volume, std::span<const Vec<D>>(vm),
                                                std::span<const double>(mu));
       const auto repulsion = wall_repulsion(x);
       for (std::size_t i = 0; i < n; ++i) {
@@ -219,9 +271,12 @@ struct Simulation<D>::Impl {
           xs[i] = P.x[i] + dt * us[i];
         } else {
           us[i] = P.v[i];
+          xs[i] = P.x[i] + wall_shift(i);
         }
       }
       halo.gather(us);
+      // Wall velocities of u* from the markers: the impermeability of the divergence.
+      marker_velocity(us, next);
       halo.gather_positions(xs);
     }
 
@@ -243,13 +298,23 @@ struct Simulation<D>::Impl {
       if (P.kind[i] == Kind::Fluid && nd[i] < beta * n0 && divr[i] < divr_min) surface[i] = 1;
 
     const bool no_tension = scene.pressure.no_tension;
-    const auto walls = wall_pressure_rows<D>(nl, xsp, k, std::span<const Kind>(P.kind), gravity, {},
-                                             rho0, no_tension);
+    std::vector<std::uint8_t> surface_all(surface);
+    surface_all.resize(nall, 0);
+    halo.gather(surface_all);
+    const auto kinds = std::span<const Kind>(P.kind);
+    const auto tags = std::span<const std::int32_t>(P.tag);
+    const auto walls = scene.boundary.pressure == WallPressure::Marker
+                           ? marker_pressure_rows<D>(markers, x, kinds, tags, next,
+                                                     std::span<const std::uint8_t>(surface_all),
+                                                     gravity, rho0, no_tension)
+                           : extrapolated_pressure_rows<D>(nl, xsp, k, kinds, tags, next, gravity,
+                                                           rho0, no_tension);
     std::vector<std::int64_t> row(nall, -1);
-    std::int64_t nloc = 0;
+    std::int64_t nloc = 0, nsurf = 0;
     for (std::size_t i = 0; i < n; ++i) {
-      const bool unknown = P.kind[i] == Kind::Fluid ? !surface[i] : walls.weight_sum[i] > 0.0;
+      const bool unknown = P.kind[i] == Kind::Fluid ? !surface[i] : walls.unknown(i);
       if (unknown) row[i] = nloc++;
+      nsurf += surface[i];
     }
     const std::int64_t first = exclusive_scan(comm, nloc);
     for (std::size_t i = 0; i < n; ++i)
@@ -275,6 +340,8 @@ struct Simulation<D>::Impl {
       sys.first_row = first;
       sys.global_rows = all_sum(comm, nloc);
       sys.symmetric = all_min(comm, sys.symmetric ? 1 : 0) == 1;
+      // Nothing fixes the pressure level without a free surface (a closed or periodic domain).
+      sys.constant_null_space = all_sum(comm, nsurf) == 0;
     }
     std::vector<double> sol(static_cast<std::size_t>(nloc));
     for (std::size_t i = 0; i < n; ++i)
@@ -298,12 +365,17 @@ struct Simulation<D>::Impl {
     std::vector<Vec<D>> shift;
     if (scene.shifting.enabled) shift = shifting(k, xsp);
     for (std::size_t i = 0; i < n; ++i) {
-      if (P.kind[i] != Kind::Fluid) continue;
+      if (P.kind[i] != Kind::Fluid) {
+        P.x[i] += wall_shift(i);
+        P.v[i] = next[static_cast<std::size_t>(P.tag[i])].velocity;
+        continue;
+      }
       P.v[i] = us[i] - (dt / rho0) * gp[i];
       P.x[i] += dt * P.v[i];
       if (!shift.empty()) P.x[i] += shift[i];
     }
     check_finite();
+    count_boundary_violations(t + dt);
   }
 
   /// Baseline impermeability of walls (Monaghan 1994): a fluid particle closer than d0 to a wall
@@ -313,6 +385,7 @@ struct Simulation<D>::Impl {
   /// the free surface (p = 0) from sliding into a wall, this does.
   std::vector<Vec<D>> wall_repulsion(std::span<const Vec<D>> x) const {
     std::vector<Vec<D>> a(nl.n_rows(), Vec<D>::Zero());
+    if (!scene.boundary.repulsion) return a;
     const double d02 = d0 * d0;
     for (std::size_t i = 0; i < nl.n_rows(); ++i) {
       if (P.kind[i] != Kind::Fluid) continue;
@@ -336,6 +409,33 @@ struct Simulation<D>::Impl {
     for (std::size_t i = 0; i < dr.size(); ++i)
       if (P.kind[i] != Kind::Fluid || surface[i]) dr[i].setZero();
     return dr;
+  }
+
+  /// Counts the owned fluid particles behind a wall surface (inside a wall's solid, by its exact
+  /// geometry at time tt) or outside a non-periodic side of the domain.
+  void count_boundary_violations(double tt) {
+    const WallSet<D> w = walls_at(tt);
+    const Box<D>& box = domain.box();
+    std::array<long, 2> c{0, 0};
+    for (std::size_t i = 0; i < P.n_owned; ++i) {
+      if (P.kind[i] != Kind::Fluid) continue;
+      if (w.solid_at(P.x[i]) >= 0) ++c[0];
+      for (int a = 0; a < D; ++a)
+        if (!scene.domain.periodic[static_cast<std::size_t>(a)] &&
+            (P.x[i][a] < box.lo[a] || P.x[i][a] > box.hi[a])) {
+          ++c[1];
+          break;
+        }
+    }
+    const long in_walls = all_sum(comm, c[0]), outside = all_sum(comm, c[1]);
+    boundary_counts.fluid_in_walls_max = std::max(boundary_counts.fluid_in_walls_max, in_walls);
+    boundary_counts.fluid_outside_domain_max =
+        std::max(boundary_counts.fluid_outside_domain_max, outside);
+    if (in_walls > 0) ++boundary_counts.steps_with_fluid_in_walls;
+    boundary_counts.last_fluid_in_walls = in_walls;
+    boundary_counts.markers_in_solid_max =
+        std::max(boundary_counts.markers_in_solid_max,
+                 all_sum(comm, static_cast<long>(markers.markers_in_solid)));
   }
 
   void check_finite() {
@@ -365,14 +465,17 @@ struct Simulation<D>::Impl {
     std::vector<double> vals;
     for (const auto& pr : scene.probes) {
       switch (pr.type) {
-        case ProbeSpec::Type::Pressure: {
+        case ProbeSpec::Type::Pressure:
+        case ProbeSpec::Type::Velocity: {
+          // Shepard average of the fluid around the point.
           const Vec<D> at = to_vec<D>(pr.at);
+          const bool vel = pr.type == ProbeSpec::Type::Velocity;
           std::array<double, 2> loc{0, 0}, glob{0, 0};
           with_kernel<D>(kernel, [&](const auto& k) {
             for (std::size_t i = 0; i < P.n_owned; ++i) {
               if (P.kind[i] != Kind::Fluid) continue;
               const double w = k.w((P.x[i] - at).norm());
-              loc[0] += w * P.p[i];
+              loc[0] += w * (vel ? P.v[i][pr.component] : P.p[i]);
               loc[1] += w;
             }
           });
@@ -489,6 +592,10 @@ struct Simulation<D>::Impl {
                               {"total", rss_sum},
                               {"per_particle", rss_sum / std::max<double>(1.0, c.total())}};
     j["repartitions"] = domain.repartition_count();
+    j["boundary"] = {{"fluid_in_walls_max", boundary_counts.fluid_in_walls_max},
+                     {"steps_with_fluid_in_walls", boundary_counts.steps_with_fluid_in_walls},
+                     {"fluid_outside_domain_max", boundary_counts.fluid_outside_domain_max},
+                     {"markers_in_solid_max", boundary_counts.markers_in_solid_max}};
     j["provenance"] = {{"version", SISPH_VERSION},
                        {"git_commit", SISPH_GIT_COMMIT},
                        {"command_line", options.command_line},
@@ -560,6 +667,10 @@ ParticleCounts Simulation<D>::counts() const {
 template <int D>
 const PhaseTimes& Simulation<D>::phase_times() const {
   return impl_->times;
+}
+template <int D>
+const BoundaryCounts& Simulation<D>::boundary_counts() const {
+  return impl_->boundary_counts;
 }
 template <int D>
 const std::vector<int>& Simulation<D>::ppe_iterations() const {

@@ -135,7 +135,18 @@ void expect_same(const Scene& a, const Scene& b) {
     EXPECT_EQ(a.walls[i].max, b.walls[i].max) << "wall " << i;
     EXPECT_EQ(a.walls[i].layers, b.walls[i].layers) << "wall " << i;
     EXPECT_EQ(a.walls[i].open_top, b.walls[i].open_top) << "wall " << i;
+    EXPECT_EQ(a.walls[i].slip, b.walls[i].slip) << "wall " << i;
+    const auto &ma = a.walls[i].motion, &mb = b.walls[i].motion;
+    EXPECT_EQ(ma.type, mb.type) << "wall " << i;
+    EXPECT_EQ(ma.velocity, mb.velocity) << "wall " << i;
+    EXPECT_EQ(ma.table, mb.table) << "wall " << i;
+    EXPECT_EQ(ma.start, mb.start) << "wall " << i;
+    EXPECT_EQ(ma.direction, mb.direction) << "wall " << i;
+    EXPECT_EQ(ma.acceleration, mb.acceleration) << "wall " << i;
   }
+  EXPECT_EQ(a.boundary.interpolation, b.boundary.interpolation);
+  EXPECT_EQ(a.boundary.repulsion, b.boundary.repulsion);
+  EXPECT_EQ(a.boundary.pressure, b.boundary.pressure);
   ASSERT_EQ(a.probes.size(), b.probes.size());
   for (std::size_t i = 0; i < a.probes.size(); ++i) {
     EXPECT_EQ(a.probes[i].name, b.probes[i].name) << "probe " << i;
@@ -143,6 +154,7 @@ void expect_same(const Scene& a, const Scene& b) {
     EXPECT_EQ(a.probes[i].at, b.probes[i].at) << "probe " << i;
     EXPECT_EQ(a.probes[i].origin, b.probes[i].origin) << "probe " << i;
     EXPECT_EQ(a.probes[i].x, b.probes[i].x) << "probe " << i;
+    EXPECT_EQ(a.probes[i].component, b.probes[i].component) << "probe " << i;
   }
 }
 
@@ -199,7 +211,7 @@ TEST(SceneLoader, FullExampleHasEveryValueItGives) {
   EXPECT_EQ(s.fluid_blocks[0].min, (Vec3{0, 0, 0}));
   EXPECT_EQ(s.fluid_blocks[0].max, (Vec3{1, 2, 0}));
   EXPECT_EQ(s.fluid_blocks[0].velocity, (Vec3{0.5, 0, 0}));
-  ASSERT_EQ(s.walls.size(), 2U);
+  ASSERT_EQ(s.walls.size(), 4U);
   EXPECT_EQ(s.walls[0].type, WallSpec::Type::Tank);
   EXPECT_EQ(s.walls[0].min, (Vec3{0, 0, 0}));
   EXPECT_EQ(s.walls[0].max, (Vec3{4, 2.8, 0}));
@@ -207,7 +219,25 @@ TEST(SceneLoader, FullExampleHasEveryValueItGives) {
   EXPECT_FALSE(s.walls[0].open_top);
   EXPECT_EQ(s.walls[1].type, WallSpec::Type::Box);
   EXPECT_EQ(s.walls[1].max, (Vec3{2.1, 0.2, 0}));
-  ASSERT_EQ(s.probes.size(), 3U);
+  EXPECT_EQ(s.walls[0].slip, 0.65);
+  EXPECT_EQ(s.walls[0].motion.type, WallMotion::Type::Fixed);
+  EXPECT_EQ(s.walls[1].slip, 1.0);
+  EXPECT_EQ(s.walls[1].motion.type, WallMotion::Type::Table);
+  ASSERT_EQ(s.walls[1].motion.table.size(), 2U);
+  EXPECT_EQ(s.walls[1].motion.table[1], (std::array<double, 4>{0.5, 0.1, 0.0, 0.0}));
+  EXPECT_EQ(s.walls[2].slip, 0.0);
+  EXPECT_EQ(s.walls[2].motion.type, WallMotion::Type::FreeFall);
+  EXPECT_EQ(s.walls[2].motion.start, 0.05);
+  EXPECT_EQ(s.walls[2].motion.direction, (std::array<double, 3>{0, 1, 0}));
+  EXPECT_EQ(s.walls[2].motion.acceleration, 9.81);
+  EXPECT_EQ(s.walls[3].motion.type, WallMotion::Type::Velocity);
+  EXPECT_EQ(s.walls[3].motion.velocity, (std::array<double, 3>{-0.1, 0, 0}));
+  EXPECT_EQ(s.boundary.pressure, WallPressure::Marker);
+  EXPECT_EQ(s.boundary.interpolation, MarkerInterpolation::Shepard);
+  EXPECT_FALSE(s.boundary.repulsion);
+  ASSERT_EQ(s.probes.size(), 4U);
+  EXPECT_EQ(s.probes[3].type, ProbeSpec::Type::Velocity);
+  EXPECT_EQ(s.probes[3].component, 0);
   EXPECT_EQ(s.probes[0].name, "front");
   EXPECT_EQ(s.probes[0].type, ProbeSpec::Type::Front);
   EXPECT_EQ(s.probes[0].origin, 0.0);
@@ -293,11 +323,24 @@ TEST(SceneLoader, RoundTripIsExactForAwkwardValues) {
   s.pressure.solver.ksp_type = "gmres";
   s.pressure.solver.pc_type = "none";
   s.fluid_blocks[0].velocity = {-0.0, 5e-324, 1e22};
-  s.walls.push_back({WallSpec::Type::Tank, {0.01, 0.01, 0.01}, {0.9, 0.9, 0.9}, 7, false});
-  s.walls.push_back({WallSpec::Type::Box, {0.2, 0.2, 0.2}, {0.3, 0.3, 0.3}, 3, true});
-  s.probes.push_back({"p.1", ProbeSpec::Type::Pressure, {0.1, 0.2, 0.3}, 0.0, 0.0});
-  s.probes.push_back({"front-x", ProbeSpec::Type::Front, {0, 0, 0}, -0.25, 0.0});
-  s.probes.push_back({"h_2", ProbeSpec::Type::Height, {0, 0, 0}, 0.0, 0.75});
+  WallMotion fall;
+  fall.type = WallMotion::Type::FreeFall;
+  fall.start = 0.125;
+  fall.direction = {0.0, 0.6, 0.8};
+  fall.acceleration = 9.80665;
+  WallMotion table;
+  table.type = WallMotion::Type::Table;
+  table.table = {{0.0, 0.0, 0.0, 0.0}, {0.5, 0.1, -0.2, 1e-7}};
+  s.walls.push_back(
+      {WallSpec::Type::Tank, {0.01, 0.01, 0.01}, {0.9, 0.9, 0.9}, 7, false, 0.65, fall});
+  s.walls.push_back({WallSpec::Type::Box, {0.2, 0.2, 0.2}, {0.3, 0.3, 0.3}, 3, true, 1.0, table});
+  s.boundary.interpolation = MarkerInterpolation::Shepard;
+  s.boundary.repulsion = false;
+  s.boundary.pressure = WallPressure::Marker;
+  s.probes.push_back({"p.1", ProbeSpec::Type::Pressure, {0.1, 0.2, 0.3}, 0.0, 0.0, 0});
+  s.probes.push_back({"front-x", ProbeSpec::Type::Front, {0, 0, 0}, -0.25, 0.0, 0});
+  s.probes.push_back({"h_2", ProbeSpec::Type::Height, {0, 0, 0}, 0.0, 0.75, 0});
+  s.probes.push_back({"u_z", ProbeSpec::Type::Velocity, {0.4, 0.5, 0.6}, 0.0, 0.0, 2});
   expect_round_trip(s);
 }
 

@@ -97,6 +97,9 @@ TEST(RankInvariance, FullRunFrontAndPressure) {
       sim.step();
       probes.push_back(sim.probe_values());
     }
+    // Virtual-marker walls at any rank count: no fluid behind a wall or out of the domain.
+    EXPECT_EQ(sim.boundary_counts().fluid_in_walls_max, 0);
+    EXPECT_EQ(sim.boundary_counts().fluid_outside_domain_max, 0);
     return probes;
   };
   const auto par = run(MPI_COMM_WORLD);

@@ -4,3 +4,5 @@ sisph_test(NAME test_hydrostatic SOURCES test_hydrostatic.cpp LIBS sisph::config
            LABELS validation TIMEOUT 1200)
 sisph_test(NAME test_dambreak SOURCES test_dambreak.cpp LIBS sisph::config sisph::solver
            LABELS validation TIMEOUT 1200)
+sisph_test(NAME test_channel_flows SOURCES test_channel_flows.cpp
+           LIBS sisph::config sisph::solver LABELS validation TIMEOUT 1200)

@@ -95,4 +95,8 @@ TEST(DamBreak2D, FrontAgainstPeersAndMartinMoyce) {
     }
   }
   EXPECT_LE(best_err, 0.10);
+  // Virtual-marker walls: no fluid particle is ever behind a wall surface or out of the domain.
+  EXPECT_EQ(sim.boundary_counts().fluid_in_walls_max, 0);
+  EXPECT_EQ(sim.boundary_counts().fluid_outside_domain_max, 0);
+  EXPECT_EQ(sim.boundary_counts().markers_in_solid_max, 0);
 }

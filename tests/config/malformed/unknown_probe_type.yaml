@@ -1,4 +1,4 @@
-# expect: probes.0.type: unknown value 'velocity' (expected one of: pressure, front, height)
+# expect: probes.0.type: unknown value 'speed' (expected one of: pressure, front, height, velocity)
 dimension: 2
 domain:
   min: [0, 0]
@@ -13,4 +13,4 @@ geometry:
       max: [0.5, 0.5]
 probes:
   - name: v
-    type: velocity  # <- error
+    type: speed  # <- error

@@ -14,6 +14,9 @@ struct LinearSystem {
   std::vector<double> vals;              ///< value of each entry
   std::vector<double> rhs;               ///< right-hand side of each local row
   bool symmetric = false;                ///< structurally and numerically symmetric (CG applies)
+  /// No row fixes the pressure level (a closed or periodic domain without free surface): the
+  /// constants are the null space, passed to PETSc, and the solution has zero mean.
+  bool constant_null_space = false;
 
   [[nodiscard]] std::int64_t local_rows() const {
     return static_cast<std::int64_t>(offsets.size()) - 1;

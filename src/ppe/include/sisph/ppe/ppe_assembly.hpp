@@ -4,13 +4,13 @@
 ///     sum_j c_ij (p_i - p_j) = -b_i,   c_ij = -2 V rij . grad_i W_ij / (r_ij^2 + eta^2),
 ///     b_i = rho0 / dt div u*_i + alpha rho0 (1 - n*_i / n0) / dt^2   (the caller's source)
 ///   (free-surface neighbours have p_j = 0; every neighbour, fluid or wall, enters c_ij);
-///   wall w with fluid neighbours: the extrapolation of boundary/wall_pressure.hpp, scaled by V/h^2
-///   so its coefficients are of the size of the fluid rows';
+///   wall w that is an unknown: its row of boundary/wall_rows.hpp (virtual marker or
+///   extrapolation), scaled by V/h^2 so its coefficients are of the size of the fluid rows';
 ///   everything else (free-surface fluid, walls out of reach of fluid) is not an unknown (p = 0).
 /// `row` is the global row of every particle (owned and ghost), -1 where not an unknown.
 #include <span>
 
-#include "sisph/boundary/wall_pressure.hpp"
+#include "sisph/boundary/wall_rows.hpp"
 #include "sisph/core/particles.hpp"
 #include "sisph/ppe/linear_system.hpp"
 #include "sisph/sph/operators.hpp"
@@ -20,7 +20,7 @@ namespace sisph {
 template <int D, class K>
 void assemble_ppe(LinearSystem& sys, const NeighbourList& nl, std::span<const Vec<D>> x, const K& k,
                   double volume, std::span<const Kind> kind, std::span<const std::int64_t> row,
-                  std::span<const double> fluid_source, const WallRows<D>& walls) {
+                  std::span<const double> fluid_source, const WallRows& walls) {
   sys.clear();
   const double eta2 = 0.01 * k.h * k.h;
   const double wall_scale = volume / (k.h * k.h);
@@ -45,12 +45,13 @@ void assemble_ppe(LinearSystem& sys, const NeighbourList& nl, std::span<const Ve
       sys.end_row(-fluid_source[i]);
     } else {
       has_wall_rows = true;
-      sys.add(row[i], wall_scale * walls.weight_sum[i]);
+      const double c = wall_scale * walls.scale[i];
+      sys.add(row[i], c);
       for (auto e = walls.offsets[i]; e < walls.offsets[i + 1]; ++e) {
         const auto j = walls.fluid[e];
-        if (row[j] >= 0) sys.add(row[j], -wall_scale * walls.weight[e]);
+        if (row[j] >= 0) sys.add(row[j], -c * walls.weight[e]);
       }
-      sys.end_row(wall_scale * walls.rhs[i]);
+      sys.end_row(c * walls.rhs[i]);
     }
   }
   // Wall rows make the matrix nonsymmetric; a fluid-only system is symmetric (c_ij = c_ji). This is

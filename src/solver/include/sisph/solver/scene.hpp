@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "sisph/boundary/virtual_markers.hpp"
+#include "sisph/boundary/wall_motion.hpp"
 #include "sisph/domain/domain_params.hpp"
 #include "sisph/ppe/ppe_params.hpp"
 #include "sisph/sph/kernel.hpp"
@@ -76,7 +78,8 @@ struct FluidBlock {
 
 /// A wall made of layers of particles. `box`: a solid block filling [min, max]. `tank`: a container
 /// whose inner (wetted) faces are [min, max], with `layers` particle layers outside each face, the
-/// top face (along gravity's opposite, the last axis) left open unless open_top is false.
+/// top face (along gravity's opposite, the last axis) left open unless open_top is false. The wall
+/// moves rigidly with `motion`; `slip` is its slip ratio (1 free slip, 0 no slip).
 struct WallSpec {
   enum class Type { Box, Tank };
   Type type = Type::Box;
@@ -84,15 +87,31 @@ struct WallSpec {
   Vec3 max{0, 0, 0};
   int layers = 3;
   bool open_top = true;
+  double slip = 0.0;
+  WallMotion motion;
+};
+
+/// How the pressure of wall particles is found: from their virtual marker, or extrapolated from
+/// their own fluid neighbours (boundary/wall_pressure.hpp).
+enum class WallPressure { Extrapolation, Marker };
+
+/// How walls act on the fluid (boundary/virtual_markers.hpp). Wall velocities always come from the
+/// virtual markers.
+struct BoundaryParams {
+  WallPressure pressure = WallPressure::Extrapolation;
+  MarkerInterpolation interpolation = MarkerInterpolation::Linear;
+  /// Monaghan-type repulsion of fluid particles closer than d0 to a wall particle, zero at d0.
+  bool repulsion = true;
 };
 
 struct ProbeSpec {
-  enum class Type { Pressure, Front, Height };
+  enum class Type { Pressure, Front, Height, Velocity };
   std::string name;
   Type type = Type::Pressure;
-  Vec3 at{0, 0, 0};     ///< pressure probe point
+  Vec3 at{0, 0, 0};     ///< pressure / velocity probe point
   double origin = 0.0;  ///< front: the upstream wall's x; the probe reports max x(fluid) - origin
   double x = 0.0;       ///< height gauge position along x; reports the water column height there
+  int component = 0;    ///< velocity probe: the component reported (0 = x)
 };
 
 struct Scene {
@@ -105,6 +124,7 @@ struct Scene {
   TimeParams time;
   PressureParams pressure;
   ShiftingParams shifting;
+  BoundaryParams boundary;
   OutputParams output;
   std::vector<FluidBlock> fluid_blocks;
   std::vector<WallSpec> walls;

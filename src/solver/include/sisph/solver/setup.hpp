@@ -15,6 +15,11 @@ namespace sisph {
 template <int D>
 Particles<D> generate_particles(MPI_Comm comm, const Scene& scene);
 
+/// The exact geometry of the scene's walls at t = 0, in the order of scene.walls (the tag of their
+/// particles), periodic axes from the domain.
+template <int D>
+WallSet<D> wall_set(const Scene& scene);
+
 /// Global particle counts per kind, as generate_particles would make them (collective).
 struct ParticleCounts {
   std::int64_t fluid = 0, wall = 0, body = 0;

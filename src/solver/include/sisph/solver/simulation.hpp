@@ -27,6 +27,15 @@ struct PhaseTimes {
          corrector = 0, probes = 0, output = 0;
 };
 
+/// Fluid particles found where they must never be, counted after every step (all ranks).
+struct BoundaryCounts {
+  long fluid_in_walls_max = 0;         ///< most fluid particles inside wall solids at one step
+  long steps_with_fluid_in_walls = 0;  ///< steps with any
+  long last_fluid_in_walls = 0;        ///< at the last step
+  long fluid_outside_domain_max = 0;   ///< most outside a non-periodic side at one step
+  long markers_in_solid_max = 0;       ///< most virtual markers inside another wall at one step
+};
+
 template <int D>
 class Simulation {
  public:
@@ -50,6 +59,7 @@ class Simulation {
   std::vector<double> probe_values();
   [[nodiscard]] ParticleCounts counts() const;
   [[nodiscard]] const PhaseTimes& phase_times() const;
+  [[nodiscard]] const BoundaryCounts& boundary_counts() const;
   /// PPE iterations of every step so far.
   [[nodiscard]] const std::vector<int>& ppe_iterations() const;
   /// The KSP and PC types of the last solve.

@@ -1,0 +1,40 @@
+# Dam break behind a gate lifted at free-fall speed (the source paper's flume gate): the column of
+# inputs/dambreak_2d.yaml (a = 1 m, H = 2a, 4 m tank) held by a 6 cm gate that rises from t = 0
+# with displacement g t^2 / 2. The front is delayed against the instant release.
+name: dambreak_gate_2d
+dimension: 2
+domain:
+  min: [-0.2, -0.2]
+  max: [4.2, 6.0]   # tall enough for the run-up on the far wall
+fluid:
+  density: 1000
+  viscosity: 1.0e-6
+  gravity: [0, -9.81]
+particles:
+  spacing: 0.02
+  h_factor: 1.3
+time:
+  end: 0.72
+  cfl: 0.25
+  dt_max: 2.0e-3
+pressure:
+  alpha: 0.01
+  rtol: 1.0e-8
+shifting:
+  enabled: true   # keeps the particle distribution regular through the impact on the far wall
+output:
+  interval: 0.05
+geometry:
+  fluid:
+    - {min: [0, 0], max: [1, 2]}
+  walls:
+    - {type: tank, min: [0, 0], max: [4, 5.8], layers: 3}
+    - type: box
+      min: [1.0, 0.0]
+      max: [1.06, 2.2]
+      motion: {type: free_fall, start: 0.0}
+probes:
+  - {name: front, type: front, origin: 0.0}
+  - {name: column_height, type: height, x: 0.02}
+  - {name: p_right_wall, type: pressure, at: [3.98, 0.1]}
+  - {name: p_base, type: pressure, at: [0.1, 0.1]}

@@ -1,0 +1,229 @@
+#pragma once
+/// Virtual-marker wall boundary (Asai, Fujimoto, Tanabe & Beppu 2013; docs/method.md): every wall
+/// particle w near the fluid has a marker m, its mirror across the wall surface into the fluid.
+/// Fluid values are interpolated at the marker, f_m = sum_j a_wj f_j over fluid particles j (owned
+/// or ghost) within the kernel support of x_m, with first-order consistent (moving least squares)
+/// weights, Shepard weights where the fluid around the marker is too sparse for them. From f_m:
+///   velocity  u_w = V_w + R (u_m - V_w),  R = -n n^T + (2 s - 1)(I - n n^T)
+///             (normal component mirrored: impermeable; tangential: s = 1 free slip, s = 0 no slip)
+///   pressure  p_w = p_m + rho0 (g - A_w) . (x_w - x_m)
+/// with V_w, A_w the wall's velocity and acceleration and n the surface normal into the fluid.
+/// The pressure relation is a row of the PPE (the wall pressures are solved with the fluid's).
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "sisph/boundary/wall_geometry.hpp"
+#include "sisph/boundary/wall_rows.hpp"
+#include "sisph/core/particles.hpp"
+#include "sisph/neighbours/neighbour_list.hpp"
+#include "sisph/sph/operators.hpp"
+
+namespace sisph {
+
+enum class MarkerInterpolation { Linear, Shepard };
+
+/// Markers of the owned particles (rows [0, n_owned)); fluid rows are empty.
+template <int D>
+struct MarkerStencil {
+  std::vector<std::uint32_t> offsets{0};  ///< CSR over owned particles
+  std::vector<std::uint32_t> index;       ///< fluid particles around the marker
+  std::vector<double> weight;             ///< a_wj, summing to 1 over a row
+  std::vector<Vec<D>> marker;             ///< x_m (x_w itself where the wall has no marker)
+  std::vector<Vec<D>> normal;             ///< n (zero where there is no marker)
+  std::vector<std::uint8_t> active;       ///< a wall row whose marker is wet (in the fluid)
+  std::size_t markers_in_solid = 0;       ///< markers inside another wall (covered: inactive)
+
+  [[nodiscard]] std::size_t n_rows() const { return offsets.size() - 1; }
+
+  /// f_m of row w (zero of T where inactive).
+  template <class T>
+  [[nodiscard]] T interpolate(std::size_t w, std::span<const T> f) const {
+    T s = zero_of<T>();
+    for (auto e = offsets[w]; e < offsets[w + 1]; ++e) s += weight[e] * f[index[e]];
+    return s;
+  }
+};
+
+/// Builds the markers of the owned wall particles within `reach` of their wall's surface (deeper
+/// ones never meet fluid) and their interpolation weights from the fluid among x (owned and
+/// ghosts; the halo must reach 2 reach + support beyond the sub-domain). A marker is wet when the
+/// fluid's kernel sum there, V sum_j W(x_m - x_j), is at least `min_wetness` (a marker on a lattice
+/// next to a plane wall has about 0.7, one a spacing above the free surface about 0.3): a dry
+/// marker (in the air above the water line, under a splash) would extrapolate, so its wall
+/// particle takes the wall's own velocity and p = 0.
+template <int D, class K>
+MarkerStencil<D> build_marker_stencil(std::span<const Vec<D>> x, std::span<const Kind> kind,
+                                      std::span<const std::int32_t> tag, std::size_t n_owned,
+                                      const WallSet<D>& walls, const K& k, double volume,
+                                      double reach, MarkerInterpolation interp,
+                                      double min_wetness = 0.5) {
+  MarkerStencil<D> st;
+  st.offsets.reserve(n_owned + 1);
+  st.marker.assign(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(n_owned));
+  st.normal.assign(n_owned, Vec<D>::Zero());
+  st.active.assign(n_owned, 0);
+  const double support = k.support(), s2 = support * support;
+  const double eps = 1e-9 * k.h;
+
+  std::vector<std::uint32_t> fluid;
+  std::vector<Vec<D>> xf;
+  for (std::size_t j = 0; j < x.size(); ++j)
+    if (kind[j] == Kind::Fluid) {
+      fluid.push_back(static_cast<std::uint32_t>(j));
+      xf.push_back(x[j]);
+    }
+  const CellGrid<D> grid(std::span<const Vec<D>>(xf), support);
+
+  using Moment = Eigen::Matrix<double, D + 1, D + 1>;
+  using Basis = Eigen::Matrix<double, D + 1, 1>;
+  std::vector<std::uint32_t> near;
+  std::vector<double> w;
+  for (std::size_t i = 0; i < n_owned; ++i) {
+    if (kind[i] != Kind::Fluid && tag[i] >= 0 &&
+        static_cast<std::size_t>(tag[i]) < walls.shapes.size()) {
+      // The nearest surface point whose marker is wet (a box's face towards the fluid).
+      bool found = false;
+      double wet = 0.0;
+      for (const auto& sp : walls.surface_candidates(static_cast<std::size_t>(tag[i]), x[i], eps)) {
+        if ((sp.point - x[i]).norm() >= reach) break;
+        const Vec<D> xm = 2.0 * sp.point - x[i];
+        near.clear();
+        w.clear();
+        wet = 0.0;
+        grid.for_each_candidate(xm, [&](std::uint32_t c) {
+          const double r2 = (xf[c] - xm).squaredNorm();
+          if (r2 < s2) {
+            near.push_back(fluid[c]);
+            w.push_back(k.w(std::sqrt(r2)));
+            wet += volume * w.back();
+          }
+        });
+        if (!found || wet >= min_wetness) {
+          st.marker[i] = xm;
+          st.normal[i] = sp.normal;
+        }
+        found = true;
+        if (wet >= min_wetness) break;
+      }
+      if (found) {
+        const Vec<D> xm = st.marker[i];
+        // A marker inside another wall (a tank's floor under a gate or a pier) is covered: no
+        // fluid reaches that wall particle, its stencil would only catch fluid at the other
+        // wall's edges.
+        const bool covered = walls.solid_at(xm, eps) >= 0;
+        if (covered) ++st.markers_in_solid;
+        if (!covered && !near.empty() && wet >= min_wetness) {
+          // Moment matrix of the linear basis (1, (x_j - x_m) / h); its weights reproduce
+          // constant and linear fields exactly. Shepard where it is near singular.
+          Moment m = Moment::Zero();
+          for (std::size_t e = 0; e < near.size(); ++e) {
+            Basis b;
+            b[0] = 1.0;
+            b.template tail<D>() = (x[near[e]] - xm) / k.h;
+            m += w[e] * b * b.transpose();
+          }
+          bool linear = interp == MarkerInterpolation::Linear && near.size() > D + 1;
+          Basis c = Basis::Zero();
+          if (linear) {
+            const Eigen::SelfAdjointEigenSolver<Moment> es(m, Eigen::EigenvaluesOnly);
+            const auto ev = es.eigenvalues();
+            linear = ev[0] > 1e-3 * ev[D];
+            if (linear) c = m.ldlt().solve(Basis::Unit(0));
+          }
+          double sum = 0.0;
+          for (std::size_t e = 0; e < near.size(); ++e) {
+            if (linear) {
+              Basis b;
+              b[0] = 1.0;
+              b.template tail<D>() = (x[near[e]] - xm) / k.h;
+              w[e] *= c.dot(b);
+            }
+            sum += w[e];
+          }
+          for (std::size_t e = 0; e < near.size(); ++e) {
+            st.index.push_back(near[e]);
+            st.weight.push_back(w[e] / sum);
+          }
+          st.active[i] = 1;
+        }
+      }
+    }
+    st.offsets.push_back(static_cast<std::uint32_t>(st.index.size()));
+  }
+  return st;
+}
+
+/// Per-wall boundary data: its velocity, acceleration and slip ratio (indexed by particle tag).
+template <int D>
+struct WallState {
+  Vec<D> velocity = Vec<D>::Zero();
+  Vec<D> acceleration = Vec<D>::Zero();
+  double slip = 0.0;
+};
+
+/// Velocity field with the wall entries of the owned particles replaced by their marker values:
+/// u_w = V_w + R (u_m - V_w) (V_w alone where the wall has no fluid at its marker).
+template <int D>
+void apply_marker_velocity(const MarkerStencil<D>& st, std::span<const Kind> kind,
+                           std::span<const std::int32_t> tag, std::span<const WallState<D>> state,
+                           std::span<Vec<D>> u) {
+  const auto uc = std::span<const Vec<D>>(u.data(), u.size());
+  std::vector<Vec<D>> out(st.n_rows());
+  for (std::size_t i = 0; i < st.n_rows(); ++i) {
+    if (kind[i] == Kind::Fluid) continue;
+    const auto& ws = state[static_cast<std::size_t>(tag[i])];
+    if (!st.active[i]) {
+      out[i] = ws.velocity;
+      continue;
+    }
+    const Vec<D> rel = st.interpolate(i, uc) - ws.velocity;
+    const Vec<D>& n = st.normal[i];
+    const double un = n.dot(rel);
+    const Vec<D> tangential = rel - un * n;
+    out[i] = ws.velocity - un * n + (2.0 * ws.slip - 1.0) * tangential;
+  }
+  for (std::size_t i = 0; i < st.n_rows(); ++i)
+    if (kind[i] != Kind::Fluid) u[i] = out[i];
+}
+
+/// Pressure marker rows: p_w - sum_j a_wj p_j = rho0 (g - A_w) . (x_w - x_m) for wet markers
+/// (WallRows, boundary/wall_rows.hpp). A marker on the free surface (the interpolated free-surface
+/// indicator of its fluid, sum_j a_wj s_j, at least 1/2) is in the air: the wall particle takes
+/// p = 0 like the free surface. Without tension a wall pushes but never pulls: a negative
+/// hydrostatic term is dropped.
+template <int D>
+WallRows marker_pressure_rows(const MarkerStencil<D>& st, std::span<const Vec<D>> x,
+                              std::span<const Kind> kind, std::span<const std::int32_t> tag,
+                              std::span<const WallState<D>> state,
+                              std::span<const std::uint8_t> free_surface, const Vec<D>& gravity,
+                              double rho0, bool no_tension) {
+  WallRows rows;
+  const std::size_t n = st.n_rows();
+  rows.scale.assign(n, 0.0);
+  rows.rhs.assign(n, 0.0);
+  rows.offsets.reserve(n + 1);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (kind[i] != Kind::Fluid && st.active[i]) {
+      double in_air = 0.0;
+      for (auto e = st.offsets[i]; e < st.offsets[i + 1]; ++e)
+        in_air += st.weight[e] * free_surface[st.index[e]];
+      if (in_air < 0.5) {
+        for (auto e = st.offsets[i]; e < st.offsets[i + 1]; ++e) {
+          rows.fluid.push_back(st.index[e]);
+          rows.weight.push_back(st.weight[e]);
+        }
+        rows.scale[i] = 1.0;
+        const Vec<D> a = state[static_cast<std::size_t>(tag[i])].acceleration;
+        const double hydro = rho0 * (gravity - a).dot(x[i] - st.marker[i]);
+        rows.rhs[i] = no_tension ? std::max(0.0, hydro) : hydro;
+      }
+    }
+    rows.offsets.push_back(static_cast<std::uint32_t>(rows.fluid.size()));
+  }
+  return rows;
+}
+
+}  // namespace sisph
