@@ -80,7 +80,6 @@ constexpr auto kSchema = std::to_array<SchemaEntry>({
     {"shifting.coefficient", Shape::Scalar},
     {"boundary", Shape::Map},
     {"boundary.interpolation", Shape::Scalar},
-    {"boundary.pressure", Shape::Scalar},
     {"boundary.repulsion", Shape::Scalar},
     {"output", Shape::Map},
     {"output.interval", Shape::Scalar},
@@ -289,10 +288,6 @@ constexpr auto kMotionTypes = std::to_array<Choice<WallMotion::Type>>({
 constexpr auto kInterpolations = std::to_array<Choice<MarkerInterpolation>>({
     {"linear", MarkerInterpolation::Linear},
     {"shepard", MarkerInterpolation::Shepard},
-});
-constexpr auto kWallPressures = std::to_array<Choice<WallPressure>>({
-    {"extrapolation", WallPressure::Extrapolation},
-    {"marker", WallPressure::Marker},
 });
 constexpr auto kProbeTypes = std::to_array<Choice<ProbeSpec::Type>>({
     {"pressure", ProbeSpec::Type::Pressure},
@@ -732,7 +727,6 @@ void read_boundary(const Reader& r, const MapView& root, Scene& s) {
   s.boundary.interpolation =
       m->choice("interpolation", kInterpolations, MarkerInterpolation::Linear);
   s.boundary.repulsion = m->boolean("repulsion", true);
-  s.boundary.pressure = m->choice("pressure", kWallPressures, WallPressure::Extrapolation);
 }
 
 /// A wall's prescribed motion (boundary/wall_motion.hpp); the free fall defaults to |g| against
@@ -1220,7 +1214,6 @@ std::string scene_to_yaml(const Scene& s) {
   o << "boundary:\n";
   o << "  interpolation: " << name_of(kInterpolations, s.boundary.interpolation) << "\n";
   o << "  repulsion: " << yes_no(s.boundary.repulsion) << "\n";
-  o << "  pressure: " << name_of(kWallPressures, s.boundary.pressure) << "\n";
   o << "output:\n";
   o << "  interval: " << fmt(s.output.interval) << "\n";
   o << "  particles: " << yes_no(s.output.particles) << "\n";

@@ -298,17 +298,10 @@ struct Simulation<D>::Impl {
       if (P.kind[i] == Kind::Fluid && nd[i] < beta * n0 && divr[i] < divr_min) surface[i] = 1;
 
     const bool no_tension = scene.pressure.no_tension;
-    std::vector<std::uint8_t> surface_all(surface);
-    surface_all.resize(nall, 0);
-    halo.gather(surface_all);
     const auto kinds = std::span<const Kind>(P.kind);
     const auto tags = std::span<const std::int32_t>(P.tag);
-    const auto walls = scene.boundary.pressure == WallPressure::Marker
-                           ? marker_pressure_rows<D>(markers, x, kinds, tags, next,
-                                                     std::span<const std::uint8_t>(surface_all),
-                                                     gravity, rho0, no_tension)
-                           : extrapolated_pressure_rows<D>(nl, xsp, k, kinds, tags, next, gravity,
-                                                           rho0, no_tension);
+    const auto walls =
+        extrapolated_pressure_rows<D>(nl, xsp, k, kinds, tags, next, gravity, rho0, no_tension);
     std::vector<std::int64_t> row(nall, -1);
     std::int64_t nloc = 0, nsurf = 0;
     for (std::size_t i = 0; i < n; ++i) {

@@ -146,7 +146,6 @@ void expect_same(const Scene& a, const Scene& b) {
   }
   EXPECT_EQ(a.boundary.interpolation, b.boundary.interpolation);
   EXPECT_EQ(a.boundary.repulsion, b.boundary.repulsion);
-  EXPECT_EQ(a.boundary.pressure, b.boundary.pressure);
   ASSERT_EQ(a.probes.size(), b.probes.size());
   for (std::size_t i = 0; i < a.probes.size(); ++i) {
     EXPECT_EQ(a.probes[i].name, b.probes[i].name) << "probe " << i;
@@ -232,7 +231,6 @@ TEST(SceneLoader, FullExampleHasEveryValueItGives) {
   EXPECT_EQ(s.walls[2].motion.acceleration, 9.81);
   EXPECT_EQ(s.walls[3].motion.type, WallMotion::Type::Velocity);
   EXPECT_EQ(s.walls[3].motion.velocity, (std::array<double, 3>{-0.1, 0, 0}));
-  EXPECT_EQ(s.boundary.pressure, WallPressure::Marker);
   EXPECT_EQ(s.boundary.interpolation, MarkerInterpolation::Shepard);
   EXPECT_FALSE(s.boundary.repulsion);
   ASSERT_EQ(s.probes.size(), 4U);
@@ -336,7 +334,6 @@ TEST(SceneLoader, RoundTripIsExactForAwkwardValues) {
   s.walls.push_back({WallSpec::Type::Box, {0.2, 0.2, 0.2}, {0.3, 0.3, 0.3}, 3, true, 1.0, table});
   s.boundary.interpolation = MarkerInterpolation::Shepard;
   s.boundary.repulsion = false;
-  s.boundary.pressure = WallPressure::Marker;
   s.probes.push_back({"p.1", ProbeSpec::Type::Pressure, {0.1, 0.2, 0.3}, 0.0, 0.0, 0});
   s.probes.push_back({"front-x", ProbeSpec::Type::Front, {0, 0, 0}, -0.25, 0.0, 0});
   s.probes.push_back({"h_2", ProbeSpec::Type::Height, {0, 0, 0}, 0.0, 0.75, 0});

@@ -8,7 +8,8 @@
 ///             (normal component mirrored: impermeable; tangential: s = 1 free slip, s = 0 no slip)
 ///   pressure  p_w = p_m + rho0 (g - A_w) . (x_w - x_m)
 /// with V_w, A_w the wall's velocity and acceleration and n the surface normal into the fluid.
-/// The pressure relation is a row of the PPE (the wall pressures are solved with the fluid's).
+/// The pressure relation was tried as a row of the PPE and is unstable (docs/method.md, step 6):
+/// the wall pressure is extrapolated instead (boundary/wall_pressure.hpp).
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cstdint>
@@ -16,7 +17,6 @@
 #include <vector>
 
 #include "sisph/boundary/wall_geometry.hpp"
-#include "sisph/boundary/wall_rows.hpp"
 #include "sisph/core/particles.hpp"
 #include "sisph/neighbours/neighbour_list.hpp"
 #include "sisph/sph/operators.hpp"
@@ -187,43 +187,6 @@ void apply_marker_velocity(const MarkerStencil<D>& st, std::span<const Kind> kin
   }
   for (std::size_t i = 0; i < st.n_rows(); ++i)
     if (kind[i] != Kind::Fluid) u[i] = out[i];
-}
-
-/// Pressure marker rows: p_w - sum_j a_wj p_j = rho0 (g - A_w) . (x_w - x_m) for wet markers
-/// (WallRows, boundary/wall_rows.hpp). A marker on the free surface (the interpolated free-surface
-/// indicator of its fluid, sum_j a_wj s_j, at least 1/2) is in the air: the wall particle takes
-/// p = 0 like the free surface. Without tension a wall pushes but never pulls: a negative
-/// hydrostatic term is dropped.
-template <int D>
-WallRows marker_pressure_rows(const MarkerStencil<D>& st, std::span<const Vec<D>> x,
-                              std::span<const Kind> kind, std::span<const std::int32_t> tag,
-                              std::span<const WallState<D>> state,
-                              std::span<const std::uint8_t> free_surface, const Vec<D>& gravity,
-                              double rho0, bool no_tension) {
-  WallRows rows;
-  const std::size_t n = st.n_rows();
-  rows.scale.assign(n, 0.0);
-  rows.rhs.assign(n, 0.0);
-  rows.offsets.reserve(n + 1);
-  for (std::size_t i = 0; i < n; ++i) {
-    if (kind[i] != Kind::Fluid && st.active[i]) {
-      double in_air = 0.0;
-      for (auto e = st.offsets[i]; e < st.offsets[i + 1]; ++e)
-        in_air += st.weight[e] * free_surface[st.index[e]];
-      if (in_air < 0.5) {
-        for (auto e = st.offsets[i]; e < st.offsets[i + 1]; ++e) {
-          rows.fluid.push_back(st.index[e]);
-          rows.weight.push_back(st.weight[e]);
-        }
-        rows.scale[i] = 1.0;
-        const Vec<D> a = state[static_cast<std::size_t>(tag[i])].acceleration;
-        const double hydro = rho0 * (gravity - a).dot(x[i] - st.marker[i]);
-        rows.rhs[i] = no_tension ? std::max(0.0, hydro) : hydro;
-      }
-    }
-    rows.offsets.push_back(static_cast<std::uint32_t>(rows.fluid.size()));
-  }
-  return rows;
 }
 
 }  // namespace sisph

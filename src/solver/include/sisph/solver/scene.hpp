@@ -91,14 +91,9 @@ struct WallSpec {
   WallMotion motion;
 };
 
-/// How the pressure of wall particles is found: from their virtual marker, or extrapolated from
-/// their own fluid neighbours (boundary/wall_pressure.hpp).
-enum class WallPressure { Extrapolation, Marker };
-
-/// How walls act on the fluid (boundary/virtual_markers.hpp). Wall velocities always come from the
-/// virtual markers.
+/// How walls act on the fluid: velocities from the virtual markers (boundary/virtual_markers.hpp),
+/// pressure extrapolated from the wall particle's fluid neighbours (boundary/wall_pressure.hpp).
 struct BoundaryParams {
-  WallPressure pressure = WallPressure::Extrapolation;
   MarkerInterpolation interpolation = MarkerInterpolation::Linear;
   /// Monaghan-type repulsion of fluid particles closer than d0 to a wall particle, zero at d0.
   bool repulsion = true;
