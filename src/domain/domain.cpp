@@ -449,6 +449,29 @@ void Domain<D>::Impl::sort_by_gid(Particles<D>& ps) {
 }
 
 template <int D>
+std::vector<char> Domain<D>::partition_state() const {
+  const auto& m = *impl_;
+  if (!m.partitioned) return {};
+  std::vector<char> buf(Zoltan_Serialize_Size(m.zz));
+  check_zoltan(Zoltan_Serialize(m.zz, buf.size(), buf.data()), "Zoltan_Serialize");
+  return buf;
+}
+
+template <int D>
+void Domain<D>::restore_partition_state(const std::vector<char>& state, int repartitions) {
+  auto& m = *impl_;
+  m.repartitions = repartitions;
+  const int have = all_min(m.comm, state.empty() ? 0 : 1);
+  if (have == 0) return;
+  std::vector<char> buf(state);  // Zoltan_Deserialize takes a non-const buffer
+  check_zoltan(Zoltan_Deserialize(m.zz, buf.size(), buf.data()), "Zoltan_Deserialize");
+  Zoltan_Set_Num_Obj_Fn(m.zz, &zoltan_num_obj<D>, nullptr);
+  Zoltan_Set_Num_Geom_Fn(m.zz, &zoltan_num_geom<D>, nullptr);
+  m.partitioned = true;
+  m.update_subdomains();
+}
+
+template <int D>
 void Domain<D>::migrate(Particles<D>& particles) {
   auto& m = *impl_;
   particles.drop_ghosts();

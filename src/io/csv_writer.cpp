@@ -2,6 +2,7 @@
 
 #include <array>
 #include <charconv>
+#include <fstream>
 #include <stdexcept>
 #include <system_error>
 
@@ -46,6 +47,34 @@ void CsvWriter::row(const std::vector<double>& values) {
   }
   out_ << line << '\n' << std::flush;
   if (!out_) throw std::runtime_error("CsvWriter::row: failed writing to " + file_.string());
+}
+
+CsvWriter CsvWriter::resume(const std::filesystem::path& file,
+                            const std::vector<std::string>& columns, double until) {
+  std::vector<std::string> kept;
+  {
+    std::ifstream in(file);
+    if (!in) throw std::runtime_error("CsvWriter: cannot read " + file.string() + " to resume it");
+    std::string header, line;
+    std::getline(in, header);
+    std::string expected;
+    for (std::size_t i = 0; i < columns.size(); ++i) expected += (i > 0 ? "," : "") + columns[i];
+    if (header != expected)
+      throw std::runtime_error("CsvWriter: " + file.string() + " has the header '" + header +
+                               "', expected '" + expected + "'");
+    while (std::getline(in, line)) {
+      // from_chars, like to_chars in row(), is independent of the C locale.
+      double v = 0.0;
+      const auto [ptr, ec] = std::from_chars(line.data(), line.data() + line.size(), v);
+      if (ec != std::errc{} || ptr == line.data() || v > until) break;
+      kept.push_back(line);
+    }
+  }
+  CsvWriter w(file, columns);
+  for (const std::string& l : kept) w.out_ << l << '\n';
+  w.out_ << std::flush;
+  if (!w.out_) throw std::runtime_error("CsvWriter: failed rewriting " + file.string());
+  return w;
 }
 
 }  // namespace sisph

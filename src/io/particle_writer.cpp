@@ -429,6 +429,79 @@ void ParticleWriter::write(double time, long step, std::span<const double> posit
   if (!xdmf_error.empty()) throw std::runtime_error("ParticleWriter::write: " + xdmf_error);
 }
 
+namespace {
+
+/// The index entry of an existing particle file (serial read), for ParticleWriter::resume.
+struct EntryReader {
+  std::vector<std::pair<std::string, std::pair<int, ElemType>>> fields;
+#if H5_VERSION_GE(1, 12, 0)
+  using LinkInfo = H5L_info2_t;
+#else
+  using LinkInfo = H5L_info_t;
+#endif
+  static herr_t visit(hid_t loc, const char* name, const LinkInfo* /*info*/, void* data) {
+    auto& self = *static_cast<EntryReader*>(data);
+    const std::string n = name;
+    if (n == "position" || n == "connectivity") return 0;
+    Handle dset(H5Dopen2(loc, name, H5P_DEFAULT), H5Dclose, "cannot open dataset " + n);
+    Handle type(H5Dget_type(dset.get()), H5Tclose, "H5Dget_type failed for " + n);
+    Handle space(H5Dget_space(dset.get()), H5Sclose, "H5Dget_space failed for " + n);
+    std::array<hsize_t, 2> dims{0, 1};
+    H5Sget_simple_extent_dims(space.get(), dims.data(), nullptr);
+    ElemType t = ElemType::Float64;
+    if (H5Tget_class(type.get()) == H5T_INTEGER)
+      t = H5Tget_size(type.get()) == 4 ? ElemType::Int32 : ElemType::Int64;
+    const int ncomp = H5Sget_simple_extent_ndims(space.get()) == 2 ? static_cast<int>(dims[1]) : 1;
+    self.fields.push_back({n, {ncomp, t}});
+    return 0;
+  }
+};
+
+}  // namespace
+
+void ParticleWriter::resume(int outputs) {
+  Impl& m = *impl_;
+  std::string error;
+  std::vector<Impl::Entry> entries(static_cast<std::size_t>(std::max(0, outputs)));
+  if (comm_rank(m.comm) == 0) {
+    try {
+      for (int i = 0; i < outputs; ++i) {
+        const std::string name = particle_file_name(i);
+        const std::filesystem::path path = m.dir / name;
+        const ParticleFileHeader h = read_particle_header(path);
+        Impl::Entry& e = entries[static_cast<std::size_t>(i)];
+        e.time = h.time;
+        e.step = static_cast<long>(h.step);
+        e.file = name;
+        e.n = static_cast<std::int64_t>(read_particle_dataset_shape(path, "position").at(0));
+        Handle f(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose,
+                 "cannot open " + path.string());
+        {
+          Handle c(H5Dopen2(f.get(), "connectivity", H5P_DEFAULT), H5Dclose,
+                   "cannot open connectivity of " + path.string());
+          Handle ct(H5Dget_type(c.get()), H5Tclose, "H5Dget_type failed");
+          e.connectivity_type = H5Tget_size(ct.get()) == 4 ? ElemType::Int32 : ElemType::Int64;
+        }
+        EntryReader r;
+#if H5_VERSION_GE(1, 12, 0)
+        const herr_t listed =
+            H5Literate2(f.get(), H5_INDEX_NAME, H5_ITER_INC, nullptr, &EntryReader::visit, &r);
+#else
+        const herr_t listed =
+            H5Literate(f.get(), H5_INDEX_NAME, H5_ITER_INC, nullptr, &EntryReader::visit, &r);
+#endif
+        check(listed, "cannot list the datasets of " + path.string());
+        for (auto& [fname, info] : r.fields) e.fields.push_back({fname, info.first, info.second});
+        f.close("H5Fclose failed for " + path.string());
+      }
+    } catch (const std::exception& e) {
+      error = std::string("ParticleWriter::resume: ") + e.what();
+    }
+  }
+  throw_if_any(m.comm, error);
+  m.entries = std::move(entries);
+}
+
 // ---------------------------------------------------------------------------------------------
 // Serial readers.
 

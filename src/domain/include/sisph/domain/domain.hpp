@@ -43,6 +43,14 @@ class Domain {
   [[nodiscard]] const Box<D>& subdomain() const;
   [[nodiscard]] MPI_Comm comm() const;
 
+  /// This rank's partition state (Zoltan's serialised RCB cuts, empty before the first partition)
+  /// for a checkpoint: restoring it at the same rank count makes the next migrate() assign every
+  /// particle to the same rank as an uninterrupted run would.
+  [[nodiscard]] std::vector<char> partition_state() const;
+  /// Restores what partition_state() returned on this rank (at the same rank count) and the
+  /// repartition count. Collective. An empty state leaves the domain unpartitioned.
+  void restore_partition_state(const std::vector<char>& state, int repartitions);
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;

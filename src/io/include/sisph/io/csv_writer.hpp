@@ -20,6 +20,12 @@ class CsvWriter {
   /// the series can be watched during a run and survives a crash. Throws std::runtime_error on a
   /// wrong number of values, if the writer is not open, or if the write fails.
   void row(const std::vector<double>& values);
+  /// Continues `file` for a run restarted at time `until`: keeps its header (which must be
+  /// `columns`) and the rows whose first value is <= until (those written after the checkpoint
+  /// are dropped), then appends as row() does. Throws std::runtime_error naming the file if it
+  /// cannot be read or has another header.
+  static CsvWriter resume(const std::filesystem::path& file,
+                          const std::vector<std::string>& columns, double until);
   [[nodiscard]] bool is_open() const { return out_.is_open(); }
   [[nodiscard]] const std::filesystem::path& path() const { return file_; }
 

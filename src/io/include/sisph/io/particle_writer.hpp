@@ -48,6 +48,13 @@ class ParticleWriter {
 
   [[nodiscard]] int outputs_written() const;
 
+  /// Continues a run restarted from a checkpoint: takes the first `outputs` particle files already
+  /// in the directory as this writer's outputs (their metadata is read back on rank 0 to rebuild
+  /// the index; fields in name order), so the next write() is number `outputs`. Files after them
+  /// (written after the checkpoint) are overwritten as the run goes on. Collective; throws
+  /// std::runtime_error naming a missing or unreadable file.
+  void resume(int outputs);
+
   /// Directory the files go to, and the path of the XDMF index in it.
   [[nodiscard]] const std::filesystem::path& directory() const;
   [[nodiscard]] std::filesystem::path xdmf_path() const;

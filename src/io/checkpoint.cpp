@@ -1,0 +1,460 @@
+// Checkpoint files: parallel HDF5, one dataset per per-particle field; see docs/output-format.md.
+#include "sisph/io/checkpoint.hpp"
+
+#include <hdf5.h>
+
+#include <array>
+#include <csignal>
+#include <cstdlib>
+#include <stdexcept>
+#include <string>
+#include <system_error>
+#include <type_traits>
+
+#include "sisph/core/error.hpp"
+#include "sisph/core/mpi.hpp"
+
+namespace sisph {
+
+namespace {
+
+constexpr const char* kFormat = "sisph-checkpoint";
+constexpr int kVersion = 1;
+
+/// Owns one HDF5 identifier.
+class Id {
+ public:
+  Id(hid_t id, herr_t (*closer)(hid_t), const std::string& what) : id_(id), closer_(closer) {
+    if (id_ < 0) throw std::runtime_error(what);
+  }
+  ~Id() {
+    if (id_ >= 0) closer_(id_);
+  }
+  Id(const Id&) = delete;
+  Id& operator=(const Id&) = delete;
+  [[nodiscard]] hid_t get() const { return id_; }
+  void close(const std::string& what) {
+    const herr_t s = closer_(id_);
+    id_ = -1;
+    if (s < 0) throw std::runtime_error(what);
+  }
+
+ private:
+  hid_t id_;
+  herr_t (*closer_)(hid_t);
+};
+
+void check(herr_t s, const std::string& what) {
+  if (s < 0) throw std::runtime_error(what);
+}
+
+/// The HDF5 type of an arithmetic element type.
+template <class T>
+hid_t native() {
+  if constexpr (std::is_same_v<T, double>) return H5T_NATIVE_DOUBLE;
+  if constexpr (std::is_same_v<T, float>) return H5T_NATIVE_FLOAT;
+  if constexpr (std::is_same_v<T, std::int8_t>) return H5T_NATIVE_INT8;
+  if constexpr (std::is_same_v<T, std::uint8_t>) return H5T_NATIVE_UINT8;
+  if constexpr (std::is_same_v<T, std::int16_t>) return H5T_NATIVE_INT16;
+  if constexpr (std::is_same_v<T, std::uint16_t>) return H5T_NATIVE_UINT16;
+  if constexpr (std::is_same_v<T, std::int32_t>) return H5T_NATIVE_INT32;
+  if constexpr (std::is_same_v<T, std::uint32_t>) return H5T_NATIVE_UINT32;
+  if constexpr (std::is_same_v<T, std::int64_t>) return H5T_NATIVE_INT64;
+  if constexpr (std::is_same_v<T, std::uint64_t>) return H5T_NATIVE_UINT64;
+}
+
+/// How one element of a per-particle array is stored: `ncomp` numbers of type `Scalar`. Eigen
+/// fixed-size vectors and matrices store their coefficients, enums their underlying integer.
+/// A field of any other type does not compile, so a new field cannot silently go unsaved.
+template <class T, class = void>
+struct Layout {
+  using Scalar = T;
+  static constexpr int ncomp = 1;
+  static_assert(std::is_arithmetic_v<T>, "checkpoint: no storage layout for this field type");
+};
+template <class T>
+struct Layout<T, std::enable_if_t<std::is_enum_v<T>>> {
+  using Scalar = std::underlying_type_t<T>;
+  static constexpr int ncomp = 1;
+};
+template <class T>
+struct Layout<T, std::void_t<typename T::Scalar, decltype(T::SizeAtCompileTime)>> {
+  using Scalar = typename T::Scalar;
+  static constexpr int ncomp = static_cast<int>(T::SizeAtCompileTime);
+  static_assert(ncomp > 0, "checkpoint: only fixed-size Eigen types can be stored");
+};
+
+template <class V>
+using value_of = typename std::remove_reference_t<V>::value_type;
+
+std::string field_name(int index) {
+  std::array<char, 32> buf{};
+  std::snprintf(buf.data(), buf.size(), "particles/field_%02d", index);
+  return buf.data();
+}
+
+/// Writes rows [offset, offset + nlocal) of an nglobal x ncomp dataset (collective).
+void write_rows(hid_t file, const std::string& name, hid_t type, const void* buf,
+                std::int64_t nglobal, std::int64_t offset, std::int64_t nlocal, int ncomp,
+                hid_t dxpl) {
+  const int rank = ncomp == 1 ? 1 : 2;
+  const std::array<hsize_t, 2> dims{static_cast<hsize_t>(nglobal), static_cast<hsize_t>(ncomp)};
+  const std::array<hsize_t, 2> start{static_cast<hsize_t>(offset), 0};
+  const std::array<hsize_t, 2> count{static_cast<hsize_t>(nlocal), static_cast<hsize_t>(ncomp)};
+  const std::string what = "checkpoint dataset " + name;
+  Id space(H5Screate_simple(rank, dims.data(), nullptr), H5Sclose, what);
+  Id lcpl(H5Pcreate(H5P_LINK_CREATE), H5Pclose, what);
+  check(H5Pset_create_intermediate_group(lcpl.get(), 1), what);
+  Id dset(H5Dcreate2(file, name.c_str(), type, space.get(), lcpl.get(), H5P_DEFAULT, H5P_DEFAULT),
+          H5Dclose, "cannot create " + what);
+  if (nglobal == 0) return;  // no storage to write to (the same on every rank)
+  if (nlocal > 0)
+    check(H5Sselect_hyperslab(space.get(), H5S_SELECT_SET, start.data(), nullptr, count.data(),
+                              nullptr),
+          what);
+  else
+    check(H5Sselect_none(space.get()), what);
+  Id mem(H5Screate_simple(rank, count.data(), nullptr), H5Sclose, what);
+  static const double dummy = 0.0;
+  check(H5Dwrite(dset.get(), type, mem.get(), space.get(), dxpl, buf != nullptr ? buf : &dummy),
+        "cannot write " + what);
+}
+
+/// Reads rows [offset, offset + nlocal) of a dataset (collective), checking its element type and
+/// component count against what this build expects.
+void read_rows(hid_t file, const std::filesystem::path& path, const std::string& name, hid_t type,
+               void* buf, std::int64_t offset, std::int64_t nlocal, int ncomp, hid_t dxpl) {
+  const std::string where = "dataset " + name + " of checkpoint " + path.string();
+  if (H5Lexists(file, name.c_str(), H5P_DEFAULT) <= 0) throw InputError("missing " + where);
+  Id dset(H5Dopen2(file, name.c_str(), H5P_DEFAULT), H5Dclose, "cannot open " + where);
+  Id ftype(H5Dget_type(dset.get()), H5Tclose, where);
+  if (H5Tget_class(ftype.get()) != H5Tget_class(type) ||
+      H5Tget_size(ftype.get()) != H5Tget_size(type) ||
+      (H5Tget_class(type) == H5T_INTEGER && H5Tget_sign(ftype.get()) != H5Tget_sign(type)))
+    throw InputError(where + " has another element type than this build's field");
+  Id space(H5Dget_space(dset.get()), H5Sclose, where);
+  const int rank = H5Sget_simple_extent_ndims(space.get());
+  std::array<hsize_t, 2> dims{0, 1};
+  H5Sget_simple_extent_dims(space.get(), dims.data(), nullptr);
+  if (rank != (ncomp == 1 ? 1 : 2) || (rank == 2 && dims[1] != static_cast<hsize_t>(ncomp)))
+    throw InputError(where + " has another number of components than this build's field");
+  if (static_cast<hsize_t>(offset + nlocal) > dims[0])
+    throw InputError(where + " has fewer rows than the checkpoint's particle count");
+  if (dims[0] == 0) return;
+  const std::array<hsize_t, 2> start{static_cast<hsize_t>(offset), 0};
+  const std::array<hsize_t, 2> count{static_cast<hsize_t>(nlocal), static_cast<hsize_t>(ncomp)};
+  if (nlocal > 0)
+    check(H5Sselect_hyperslab(space.get(), H5S_SELECT_SET, start.data(), nullptr, count.data(),
+                              nullptr),
+          where);
+  else
+    check(H5Sselect_none(space.get()), where);
+  Id mem(H5Screate_simple(rank, count.data(), nullptr), H5Sclose, where);
+  double dummy = 0.0;
+  check(H5Dread(dset.get(), type, mem.get(), space.get(), dxpl, buf != nullptr ? buf : &dummy),
+        "cannot read " + where);
+}
+
+template <class T>
+void write_attr(hid_t loc, const char* name, T value) {
+  Id space(H5Screate(H5S_SCALAR), H5Sclose, name);
+  Id attr(H5Acreate2(loc, name, native<T>(), space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
+          std::string("checkpoint attribute ") + name);
+  check(H5Awrite(attr.get(), native<T>(), &value), name);
+}
+
+void write_attr(hid_t loc, const char* name, const std::string& value) {
+  Id type(H5Tcopy(H5T_C_S1), H5Tclose, name);
+  check(H5Tset_size(type.get(), std::max<std::size_t>(1, value.size())), name);
+  Id space(H5Screate(H5S_SCALAR), H5Sclose, name);
+  Id attr(H5Acreate2(loc, name, type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
+          std::string("checkpoint attribute ") + name);
+  const std::string padded = value.empty() ? std::string(1, '\0') : value;
+  check(H5Awrite(attr.get(), type.get(), padded.data()), name);
+}
+
+template <class T>
+T read_attr(hid_t loc, const std::filesystem::path& path, const char* name) {
+  const std::string where = std::string("attribute ") + name + " of checkpoint " + path.string();
+  if (H5Aexists(loc, name) <= 0) throw InputError("missing " + where);
+  Id attr(H5Aopen(loc, name, H5P_DEFAULT), H5Aclose, where);
+  T v{};
+  check(H5Aread(attr.get(), native<T>(), &v), "cannot read " + where);
+  return v;
+}
+
+std::string read_string_attr(hid_t loc, const std::filesystem::path& path, const char* name) {
+  const std::string where = std::string("attribute ") + name + " of checkpoint " + path.string();
+  if (H5Aexists(loc, name) <= 0) throw InputError("missing " + where);
+  Id attr(H5Aopen(loc, name, H5P_DEFAULT), H5Aclose, where);
+  Id type(H5Aget_type(attr.get()), H5Tclose, where);
+  if (H5Tget_class(type.get()) != H5T_STRING) throw InputError(where + " is not a string");
+  std::string s(H5Tget_size(type.get()), '\0');
+  Id mem(H5Tcopy(H5T_C_S1), H5Tclose, where);
+  check(H5Tset_size(mem.get(), s.size()), where);
+  check(H5Aread(attr.get(), mem.get(), s.data()), "cannot read " + where);
+  while (!s.empty() && s.back() == '\0') s.pop_back();
+  return s;
+}
+
+void write_header(hid_t file, const CheckpointHeader& h, int nfields) {
+  write_attr(file, "format", std::string(kFormat));
+  write_attr<std::int32_t>(file, "version", kVersion);
+  write_attr(file, "scene", h.scene);
+  write_attr(file, "reason", h.reason);
+  write_attr<std::int32_t>(file, "dimension", h.dimension);
+  write_attr<std::int32_t>(file, "ranks", h.ranks);
+  write_attr<std::int32_t>(file, "fields", nfields);
+  write_attr(file, "time", h.time);
+  write_attr(file, "step", h.step);
+  write_attr(file, "dt", h.dt);
+  write_attr(file, "next_output", h.next_output);
+  write_attr(file, "next_checkpoint", h.next_checkpoint);
+  write_attr(file, "last_output_step", h.last_output_step);
+  write_attr(file, "outputs_written", h.outputs_written);
+  write_attr(file, "repartitions", h.repartitions);
+}
+
+CheckpointHeader read_header(hid_t file, const std::filesystem::path& path) {
+  if (H5Aexists(file, "format") <= 0 || read_string_attr(file, path, "format") != kFormat)
+    throw InputError(path.string() + " is not a sisph checkpoint");
+  const auto version = read_attr<std::int32_t>(file, path, "version");
+  if (version != kVersion)
+    throw InputError("checkpoint " + path.string() + " has format version " +
+                     std::to_string(version) + ", this build reads version " +
+                     std::to_string(kVersion));
+  CheckpointHeader h;
+  h.scene = read_string_attr(file, path, "scene");
+  h.reason = read_string_attr(file, path, "reason");
+  h.dimension = read_attr<std::int32_t>(file, path, "dimension");
+  h.ranks = read_attr<std::int32_t>(file, path, "ranks");
+  h.time = read_attr<double>(file, path, "time");
+  h.step = read_attr<std::int64_t>(file, path, "step");
+  h.dt = read_attr<double>(file, path, "dt");
+  h.next_output = read_attr<double>(file, path, "next_output");
+  h.next_checkpoint = read_attr<double>(file, path, "next_checkpoint");
+  h.last_output_step = read_attr<std::int64_t>(file, path, "last_output_step");
+  h.outputs_written = read_attr<std::int64_t>(file, path, "outputs_written");
+  h.repartitions = read_attr<std::int64_t>(file, path, "repartitions");
+  return h;
+}
+
+/// Test hook (docs/reliability.md): SISPH_TEST_KILL_IN_CHECKPOINT=N kills this process with
+/// SIGKILL on rank 0 during its N-th checkpoint write, after the data and before the rename.
+void test_kill_hook(MPI_Comm comm) {
+  static int writes = 0;
+  ++writes;
+  const char* env = std::getenv("SISPH_TEST_KILL_IN_CHECKPOINT");
+  if (env != nullptr && std::atoi(env) == writes && comm_rank(comm) == 0) std::raise(SIGKILL);
+}
+
+/// Every rank throws RunError with the lowest failing rank's message.
+void agree(MPI_Comm comm, const std::string& error, const char* prefix) {
+  const int size = comm_size(comm);
+  const int first = all_min(comm, error.empty() ? size : comm_rank(comm));
+  if (first == size) return;
+  std::string msg = error;
+  long long len = static_cast<long long>(msg.size());
+  MPI_Bcast(&len, 1, MPI_LONG_LONG, first, comm);
+  msg.resize(static_cast<std::size_t>(len));
+  MPI_Bcast(msg.data(), static_cast<int>(len), MPI_CHAR, first, comm);
+  throw RunError(std::string(prefix) + msg + " (rank " + std::to_string(first) + ")");
+}
+
+template <class F>
+std::string capture(F&& f) {
+  try {
+    f();
+  } catch (const std::exception& e) {
+    return e.what()[0] != '\0' ? e.what() : "unknown error";
+  }
+  return {};
+}
+
+}  // namespace
+
+template <int D>
+void write_checkpoint(MPI_Comm comm, const std::filesystem::path& path,
+                      const CheckpointHeader& header, Particles<D>& particles,
+                      const std::vector<char>& partition, const std::vector<int>& ppe_iterations) {
+  const int rank = comm_rank(comm), size = comm_size(comm);
+  const std::filesystem::path tmp = path.string() + ".tmp";
+  const auto nlocal = static_cast<std::int64_t>(particles.n_owned);
+  const std::int64_t nglobal = all_sum(comm, nlocal);
+  const std::int64_t offset = exclusive_scan(comm, nlocal);
+  const auto plocal = static_cast<std::int64_t>(partition.size());
+  const std::int64_t pglobal = all_sum(comm, plocal);
+  const std::int64_t poffset = exclusive_scan(comm, plocal);
+
+  std::string error = capture([&] {
+    Id fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "H5Pcreate");
+    check(H5Pset_fapl_mpio(fapl.get(), comm, MPI_INFO_NULL), "H5Pset_fapl_mpio");
+    check(H5Pset_coll_metadata_write(fapl.get(), 1), "H5Pset_coll_metadata_write");
+    Id file(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), H5Fclose,
+            "cannot create " + tmp.string());
+    {
+      Id dxpl(H5Pcreate(H5P_DATASET_XFER), H5Pclose, "H5Pcreate");
+      check(H5Pset_dxpl_mpio(dxpl.get(), H5FD_MPIO_COLLECTIVE), "H5Pset_dxpl_mpio");
+      int index = 0;
+      particles.for_each_field([&](auto& a) {
+        using L = Layout<value_of<decltype(a)>>;
+        write_rows(file.get(), field_name(index++), native<typename L::Scalar>(), a.data(), nglobal,
+                   offset, nlocal, L::ncomp, dxpl.get());
+      });
+      const std::vector<std::int32_t> owner(particles.n_owned, rank);
+      write_rows(file.get(), "particles/rank", H5T_NATIVE_INT32, owner.data(), nglobal, offset,
+                 nlocal, 1, dxpl.get());
+      write_rows(file.get(), "rank_counts", H5T_NATIVE_INT64, &nlocal, size, rank, 1, 1,
+                 dxpl.get());
+      write_rows(file.get(), "partition", H5T_NATIVE_UINT8, partition.data(), pglobal, poffset,
+                 plocal, 1, dxpl.get());
+      write_rows(file.get(), "partition_sizes", H5T_NATIVE_INT64, &plocal, size, rank, 1, 1,
+                 dxpl.get());
+      const auto nits = static_cast<std::int64_t>(ppe_iterations.size());
+      write_rows(file.get(), "ppe_iterations", H5T_NATIVE_INT32, ppe_iterations.data(), nits, 0,
+                 rank == 0 ? nits : 0, 1, dxpl.get());
+      write_header(file.get(), header, index);
+    }
+    test_kill_hook(comm);
+    file.close("cannot close " + tmp.string());
+  });
+  agree(comm, error, "checkpoint: ");
+  MPI_Barrier(comm);
+  if (rank == 0) {
+    std::error_code ec;
+    std::filesystem::rename(tmp, path, ec);
+    if (ec) error = "cannot rename " + tmp.string() + " to " + path.string() + ": " + ec.message();
+  }
+  agree(comm, error, "checkpoint: ");
+}
+
+template <int D>
+CheckpointState<D> read_checkpoint(MPI_Comm comm, const std::filesystem::path& path) {
+  const int rank = comm_rank(comm), size = comm_size(comm);
+  // Checked serially first so that a wrong path or a foreign file is one clear message.
+  std::string error;
+  if (rank == 0) {
+    try {
+      (void)read_checkpoint_header(path);
+    } catch (const InputError& e) {
+      error = e.what();
+    }
+  }
+  {
+    long long len = static_cast<long long>(error.size());
+    MPI_Bcast(&len, 1, MPI_LONG_LONG, 0, comm);
+    error.resize(static_cast<std::size_t>(len));
+    MPI_Bcast(error.data(), static_cast<int>(len), MPI_CHAR, 0, comm);
+    if (!error.empty()) throw InputError(error);
+  }
+  CheckpointState<D> st;
+  bool input_error = false;
+  error = capture([&] {
+    try {
+      Id fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "H5Pcreate");
+      check(H5Pset_fapl_mpio(fapl.get(), comm, MPI_INFO_NULL), "H5Pset_fapl_mpio");
+      Id file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl.get()), H5Fclose,
+              "cannot open checkpoint " + path.string());
+      Id dxpl(H5Pcreate(H5P_DATASET_XFER), H5Pclose, "H5Pcreate");
+      check(H5Pset_dxpl_mpio(dxpl.get(), H5FD_MPIO_COLLECTIVE), "H5Pset_dxpl_mpio");
+      st.header = read_header(file.get(), path);
+      const CheckpointHeader& h = st.header;
+      if (h.dimension != D)
+        throw InputError("checkpoint " + path.string() + " is " + std::to_string(h.dimension) +
+                         "D, the scene is " + std::to_string(D) + "D");
+      int expected = 0;
+      st.particles.for_each_field([&](auto&) { ++expected; });
+      const auto nfields = read_attr<std::int32_t>(file.get(), path, "fields");
+      if (nfields != expected)
+        throw InputError("checkpoint " + path.string() + " holds " + std::to_string(nfields) +
+                         " per-particle fields, this build has " + std::to_string(expected));
+      st.same_rank_count = h.ranks == size;
+      std::vector<std::int64_t> counts(static_cast<std::size_t>(h.ranks));
+      read_rows(file.get(), path, "rank_counts", H5T_NATIVE_INT64, counts.data(), 0, h.ranks, 1,
+                dxpl.get());
+      std::int64_t nglobal = 0;
+      for (auto c : counts) nglobal += c;
+      std::int64_t offset = 0, nlocal = 0;
+      if (st.same_rank_count) {
+        for (int r = 0; r < rank; ++r) offset += counts[static_cast<std::size_t>(r)];
+        nlocal = counts[static_cast<std::size_t>(rank)];
+      } else {
+        offset = nglobal * rank / size;
+        nlocal = nglobal * (rank + 1) / size - offset;
+      }
+      st.particles.resize(static_cast<std::size_t>(nlocal));
+      st.particles.n_owned = static_cast<std::size_t>(nlocal);
+      int index = 0;
+      st.particles.for_each_field([&](auto& a) {
+        using L = Layout<value_of<decltype(a)>>;
+        read_rows(file.get(), path, field_name(index++), native<typename L::Scalar>(), a.data(),
+                  offset, nlocal, L::ncomp, dxpl.get());
+      });
+      if (st.same_rank_count) {
+        std::vector<std::int64_t> psizes(static_cast<std::size_t>(size));
+        read_rows(file.get(), path, "partition_sizes", H5T_NATIVE_INT64, psizes.data(), 0, size, 1,
+                  dxpl.get());
+        std::int64_t poff = 0;
+        for (int r = 0; r < rank; ++r) poff += psizes[static_cast<std::size_t>(r)];
+        st.partition.resize(static_cast<std::size_t>(psizes[static_cast<std::size_t>(rank)]));
+        read_rows(file.get(), path, "partition", H5T_NATIVE_UINT8, st.partition.data(), poff,
+                  static_cast<std::int64_t>(st.partition.size()), 1, dxpl.get());
+      }
+      {
+        Id dset(H5Dopen2(file.get(), "ppe_iterations", H5P_DEFAULT), H5Dclose,
+                "missing dataset ppe_iterations of checkpoint " + path.string());
+        Id space(H5Dget_space(dset.get()), H5Sclose, "ppe_iterations");
+        hsize_t n = 0;
+        H5Sget_simple_extent_dims(space.get(), &n, nullptr);
+        st.ppe_iterations.resize(n);
+        read_rows(file.get(), path, "ppe_iterations", H5T_NATIVE_INT32, st.ppe_iterations.data(), 0,
+                  static_cast<std::int64_t>(n), 1, dxpl.get());
+      }
+      file.close("cannot close checkpoint " + path.string());
+    } catch (const InputError&) {
+      input_error = true;
+      throw;
+    }
+  });
+  const int any_input = all_max(comm, input_error ? 1 : 0);
+  if (any_input != 0) {
+    try {
+      agree(comm, error, "");
+    } catch (const RunError& e) {
+      throw InputError(e.what());
+    }
+  }
+  agree(comm, error, "reading checkpoint: ");
+  return st;
+}
+
+CheckpointHeader read_checkpoint_header(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw InputError("checkpoint " + path.string() + " does not exist or is not a file");
+#if H5_VERSION_GE(1, 12, 0)
+  const htri_t is_hdf5 = H5Fis_accessible(path.c_str(), H5P_DEFAULT);
+#else
+  const htri_t is_hdf5 = H5Fis_hdf5(path.c_str());
+#endif
+  if (is_hdf5 <= 0)
+    throw InputError(path.string() + " is not an HDF5 file (an incomplete checkpoint?)");
+  try {
+    Id file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose,
+            "cannot open checkpoint " + path.string());
+    return read_header(file.get(), path);
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw InputError(e.what());
+  }
+}
+
+template void write_checkpoint<2>(MPI_Comm, const std::filesystem::path&, const CheckpointHeader&,
+                                  Particles<2>&, const std::vector<char>&, const std::vector<int>&);
+template void write_checkpoint<3>(MPI_Comm, const std::filesystem::path&, const CheckpointHeader&,
+                                  Particles<3>&, const std::vector<char>&, const std::vector<int>&);
+template CheckpointState<2> read_checkpoint<2>(MPI_Comm, const std::filesystem::path&);
+template CheckpointState<3> read_checkpoint<3>(MPI_Comm, const std::filesystem::path&);
+
+}  // namespace sisph
