@@ -1,6 +1,7 @@
 // sisph: command-line entry point.
-//   sisph run SCENE.yaml [--out DIR] [--set KEY=VALUE]... [PETSc options]
+//   sisph run SCENE.yaml [--out DIR] [--restart CHECKPOINT] [--set KEY=VALUE]... [PETSc options]
 //   sisph check SCENE.yaml [--set KEY=VALUE]...
+//   sisph info CHECKPOINT.h5
 // Exit status: 0 success, 2 bad input (scene or command line), 3 run-time failure.
 #include <mpi.h>
 
@@ -14,6 +15,7 @@
 #include "sisph/config/scene_loader.hpp"
 #include "sisph/core/error.hpp"
 #include "sisph/core/mpi.hpp"
+#include "sisph/io/checkpoint.hpp"
 #include "sisph/ppe/ppe_solver.hpp"
 #include "sisph/solver/setup.hpp"
 #include "sisph/solver/simulation.hpp"
@@ -21,13 +23,16 @@
 namespace {
 
 constexpr const char* kUsage =
-    "usage: sisph run SCENE.yaml [--out DIR] [--set KEY=VALUE]... [PETSc options]\n"
-    "       sisph check SCENE.yaml [--set KEY=VALUE]...\n";
+    "usage: sisph run SCENE.yaml [--out DIR] [--restart CHECKPOINT] [--set KEY=VALUE]...\n"
+    "                 [PETSc options]\n"
+    "       sisph check SCENE.yaml [--set KEY=VALUE]...\n"
+    "       sisph info CHECKPOINT.h5\n";
 
 struct Args {
   std::string command;
   std::string scene;
   std::string out;
+  std::string restart;
   std::vector<std::string> overrides;
   std::vector<char*> petsc_argv;  ///< argv[0] and every argument that is not ours
 };
@@ -38,19 +43,26 @@ Args parse_args(int argc, char** argv) {
   if (argc < 3) throw sisph::InputError(std::string("missing arguments\n") + kUsage);
   a.command = argv[1];
   a.scene = argv[2];
-  if (a.command != "run" && a.command != "check")
+  if (a.command != "run" && a.command != "check" && a.command != "info")
     throw sisph::InputError("unknown command '" + a.command + "'\n" + kUsage);
   for (int i = 3; i < argc; ++i) {
     const std::string s = argv[i];
-    if (s == "--out" || s == "--set") {
+    if (s == "--out" || s == "--set" || s == "--restart") {
       if (i + 1 >= argc) throw sisph::InputError(s + " needs a value\n" + kUsage);
-      (s == "--out" ? a.out : a.overrides.emplace_back()) = argv[++i];
+      if (s == "--out")
+        a.out = argv[++i];
+      else if (s == "--restart")
+        a.restart = argv[++i];
+      else
+        a.overrides.emplace_back() = argv[++i];
     } else if (s.rfind("--", 0) == 0) {
       throw sisph::InputError("unknown option '" + s + "'\n" + kUsage);
     } else {
       a.petsc_argv.push_back(argv[i]);
     }
   }
+  if (!a.restart.empty() && a.command != "run")
+    throw sisph::InputError("--restart is an option of 'run'\n" + std::string(kUsage));
   if (a.out.empty()) a.out = "out/" + std::filesystem::path(a.scene).stem().string();
   a.petsc_argv.push_back(nullptr);
   return a;
@@ -89,13 +101,24 @@ int main(int argc, char** argv) {
     int pargc = static_cast<int>(args.petsc_argv.size()) - 1;
     char** pargv = args.petsc_argv.data();
     sisph::PetscSession petsc(&pargc, &pargv);
-    const sisph::Scene scene = sisph::load_scene(args.scene, args.overrides);
-    if (args.command == "check") {
+    if (args.command == "info") {
+      // A checkpoint's header (a failed_state.h5 too): what it holds and why it was written.
+      const sisph::CheckpointHeader h = sisph::read_checkpoint_header(args.scene);
+      if (rank == 0)
+        std::printf(
+            "checkpoint %s\n  scene %s (%dD), written by %d ranks, reason: %s\n"
+            "  step %lld, t = %.17g s, dt = %.17g s, next output at %.17g s, outputs so far %lld\n",
+            args.scene.c_str(), h.scene.c_str(), h.dimension, h.ranks, h.reason.c_str(),
+            static_cast<long long>(h.step), h.time, h.dt, h.next_output,
+            static_cast<long long>(h.outputs_written));
+    } else if (args.command == "check") {
+      const sisph::Scene scene = sisph::load_scene(args.scene, args.overrides);
       if (scene.dimension == 2)
         check_scene<2>(MPI_COMM_WORLD, scene);
       else
         check_scene<3>(MPI_COMM_WORLD, scene);
     } else {
+      const sisph::Scene scene = sisph::load_scene(args.scene, args.overrides);
       const std::filesystem::path out = args.out;
       int ok = 1;
       if (rank == 0) {
@@ -111,7 +134,8 @@ int main(int argc, char** argv) {
       sisph::RunOptions opts;
       opts.out_dir = out;
       opts.command_line = joined(argc, argv);
-      sisph::run_scene(MPI_COMM_WORLD, scene, opts);
+      sisph::install_checkpoint_signal_handler();
+      sisph::run_scene(MPI_COMM_WORLD, scene, opts, args.restart);
       if (rank == 0) std::printf("outputs in %s\n", out.string().c_str());
     }
   } catch (const sisph::InputError& e) {

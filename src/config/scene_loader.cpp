@@ -82,6 +82,7 @@ constexpr auto kSchema = std::to_array<SchemaEntry>({
     {"output.interval", Shape::Scalar},
     {"output.particles", Shape::Scalar},
     {"output.progress_every", Shape::Scalar},
+    {"output.checkpoint_interval", Shape::Scalar},
     {"geometry", Shape::Map},
     {"geometry.fluid", Shape::List},
     {"geometry.fluid.#", Shape::Map},
@@ -706,6 +707,7 @@ void read_output(const Reader& r, const MapView& root, Scene& s) {
   s.output.interval = m->number("interval", 0.05, kNonNegative);
   s.output.particles = m->boolean("particles", true);
   s.output.progress_every = m->integer("progress_every", 50, 1);
+  s.output.checkpoint_interval = m->number("checkpoint_interval", 0.0, kNonNegative);
 }
 
 void read_geometry(const Reader& r, const MapView& root, Scene& s) {
@@ -1089,6 +1091,7 @@ std::string scene_to_yaml(const Scene& s) {
   o << "  interval: " << fmt(s.output.interval) << "\n";
   o << "  particles: " << yes_no(s.output.particles) << "\n";
   o << "  progress_every: " << s.output.progress_every << "\n";
+  o << "  checkpoint_interval: " << fmt(s.output.checkpoint_interval) << "\n";
   o << "geometry:\n";
   o << "  fluid:" << (s.fluid_blocks.empty() ? " []" : "") << "\n";
   for (const auto& b : s.fluid_blocks) {

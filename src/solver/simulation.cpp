@@ -4,9 +4,12 @@
 #include <sys/resource.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <numeric>
 #include <sstream>
@@ -14,6 +17,7 @@
 #include "sisph/core/error.hpp"
 #include "sisph/core/mpi.hpp"
 #include "sisph/domain/domain.hpp"
+#include "sisph/io/checkpoint.hpp"
 #include "sisph/io/csv_writer.hpp"
 #include "sisph/io/particle_writer.hpp"
 #include "sisph/neighbours/neighbour_list.hpp"
@@ -76,6 +80,18 @@ double peak_rss_bytes() {
   return static_cast<double>(ru.ru_maxrss) * 1024.0;
 }
 
+/// A run-time guard's stop: every rank throws it together, so the failing state can be written
+/// collectively before the run ends (a RunError that may be local to one rank is not one).
+struct StopError : RunError {
+  using RunError::RunError;
+};
+
+/// Set by the SIGUSR1 handler (or request_checkpoint), cleared when a checkpoint is taken.
+std::atomic<bool> g_checkpoint_requested{false};
+static_assert(std::atomic<bool>::is_always_lock_free, "the signal handler needs a lock-free flag");
+
+extern "C" void on_checkpoint_signal(int /*sig*/) { g_checkpoint_requested.store(true); }
+
 template <class T>
 void permute(std::vector<T>& a, const std::vector<std::size_t>& perm) {
   std::vector<T> b(perm.size());
@@ -115,8 +131,13 @@ struct Simulation<D>::Impl {
   CsvWriter probes_csv;
   double next_output = 0.0;
   long last_output_step = -1;
+  double next_checkpoint = 0.0;
+  bool restarted = false;
+  std::filesystem::path restarted_from;
+  long cfl_violations = 0;
+  double cfl_worst_ratio = 0.0;  ///< largest fixed dt / CFL limit seen
 
-  Impl(MPI_Comm c, const Scene& s, RunOptions o)
+  Impl(MPI_Comm c, const Scene& s, RunOptions o, const std::filesystem::path& checkpoint)
       : comm(c),
         scene(s),
         options(std::move(o)),
@@ -142,7 +163,10 @@ struct Simulation<D>::Impl {
     for (const auto& fb : scene.fluid_blocks)
       height = std::max(height, fb.max[D - 1] - fb.min[D - 1]);
     repulsion_strength = 2.0 * gravity.norm() * height;
-    P = generate_particles<D>(comm, scene);
+    if (checkpoint.empty())
+      P = generate_particles<D>(comm, scene);
+    else
+      restore(checkpoint);
     domain.migrate(P);
     initial_counts = count_particles<D>(comm, P);
     surface.assign(P.n_owned, 0);
@@ -169,7 +193,7 @@ struct Simulation<D>::Impl {
   }
 
   double choose_dt() {
-    if (scene.time.dt > 0.0) return scene.time.dt;
+    if (scene.time.dt > 0.0) return fixed_dt_with_cfl_report();
     double vmax = 0.0;
     for (std::size_t i = 0; i < P.n_owned; ++i)
       if (P.kind[i] == Kind::Fluid) vmax = std::max(vmax, P.v[i].norm());
@@ -182,11 +206,35 @@ struct Simulation<D>::Impl {
     if (scene.fluid.viscosity > 0.0) step = std::min(step, 0.125 * h * h / scene.fluid.viscosity);
     if (step < tp.dt_min) {
       std::ostringstream os;
-      os << "time step " << step << " s fell below dt_min " << tp.dt_min << " s at step " << nstep
-         << ", t = " << t << " s (max fluid speed " << vmax << " m/s)";
-      throw RunError(os.str());
+      os << "time step " << step << " s fell below dt_min " << tp.dt_min << " s " << where()
+         << " (max fluid speed " << vmax << " m/s)";
+      throw StopError(os.str());
     }
     return step;
+  }
+
+  /// A fixed dt is kept even where it exceeds the CFL limit (the user asked for it), but every such
+  /// step is counted (summary.json) and the first one is reported.
+  double fixed_dt_with_cfl_report() {
+    const double fixed = scene.time.dt;
+    double vmax = 0.0;
+    for (std::size_t i = 0; i < P.n_owned; ++i)
+      if (P.kind[i] == Kind::Fluid) vmax = std::max(vmax, P.v[i].norm());
+    vmax = all_max(comm, vmax);
+    if (vmax > 0.0) {
+      const double limit = scene.time.cfl * h / vmax;
+      if (fixed > limit) {
+        ++cfl_violations;
+        cfl_worst_ratio = std::max(cfl_worst_ratio, fixed / limit);
+        if (cfl_violations == 1 && rank == 0)
+          std::fprintf(stderr,
+                       "sisph: warning: the fixed dt %.3e s exceeds the CFL limit %.3e s "
+                       "(cfl %.3g, max fluid speed %.3g m/s) at step %ld, t = %.6g s; further "
+                       "violations are counted in summary.json\n",
+                       fixed, limit, scene.time.cfl, vmax, nstep, t);
+      }
+    }
+    return fixed;
   }
 
   template <class K>
@@ -279,7 +327,12 @@ struct Simulation<D>::Impl {
     std::vector<double> sol(static_cast<std::size_t>(nloc));
     for (std::size_t i = 0; i < n; ++i)
       if (row[i] >= 0) sol[static_cast<std::size_t>(row[i] - first)] = P.p[i];
-    const SolveStats st = ppe.solve(sys, sol);
+    SolveStats st;
+    try {
+      st = ppe.solve(sys, sol);
+    } catch (const RunError& e) {  // KSP's reason is the same on every rank
+      throw StopError(std::string(e.what()) + ", " + where());
+    }
     times.ppe_assembly += st.assembly_seconds;
     times.ppe_setup += st.setup_seconds;
     times.ppe_solve += st.solve_seconds;
@@ -338,22 +391,52 @@ struct Simulation<D>::Impl {
     return dr;
   }
 
+  /// Where the run is, for messages: the step being taken and its start time.
+  [[nodiscard]] std::string where() const {
+    std::ostringstream os;
+    os << "in step " << nstep + 1 << " (t = " << t << " s, dt = " << dt << " s)";
+    return os.str();
+  }
+
+  /// Stops the run at the first particle (lowest gid over the ranks) with a non-finite position,
+  /// velocity or pressure, naming the particle, the quantities, its position and rank.
   void check_finite() {
-    long bad = -1;
-    for (std::size_t i = 0; i < P.n_owned && bad < 0; ++i)
-      if (!P.x[i].allFinite() || !P.v[i].allFinite() || !std::isfinite(P.p[i]))
-        bad = static_cast<long>(i);
-    const long any = all_max(comm, bad >= 0 ? static_cast<long>(P.gid[bad]) : -1L);
-    if (any >= 0) {
+    std::int64_t bad = std::numeric_limits<std::int64_t>::max();
+    std::size_t at = 0;
+    for (std::size_t i = 0; i < P.n_owned; ++i)
+      if ((!P.x[i].allFinite() || !P.v[i].allFinite() || !std::isfinite(P.p[i])) &&
+          P.gid[i] < bad) {
+        bad = P.gid[i];
+        at = i;
+      }
+    const std::int64_t first = all_min(comm, bad);
+    if (first == std::numeric_limits<std::int64_t>::max()) return;
+    // The owner describes the particle; the others learn it through a broadcast.
+    const int owner = all_min(comm, bad == first ? rank : nranks);
+    std::string what;
+    if (rank == owner) {
       std::ostringstream os;
-      os << "non-finite position, velocity or pressure of particle " << any << " at step " << nstep
-         << ", t = " << t << " s";
-      throw RunError(os.str());
+      os << (std::isfinite(P.p[at]) ? "" : "pressure ") << (P.v[at].allFinite() ? "" : "velocity ")
+         << (P.x[at].allFinite() ? "" : "position ") << "of "
+         << (P.kind[at] == Kind::Fluid ? "fluid" : "wall/body") << " particle " << first
+         << " (on rank " << rank << ", at x = [";
+      for (int a = 0; a < D; ++a) os << (a ? ", " : "") << P.x[at][a];
+      os << "], p = " << P.p[at] << " Pa)";
+      what = os.str();
     }
+    long long len = static_cast<long long>(what.size());
+    MPI_Bcast(&len, 1, MPI_LONG_LONG, owner, comm);
+    what.resize(static_cast<std::size_t>(len));
+    MPI_Bcast(what.data(), static_cast<int>(len), MPI_CHAR, owner, comm);
+    throw StopError("non-finite " + what + " " + where());
   }
 
   void step() {
-    rebuild_neighbours();
+    try {
+      rebuild_neighbours();
+    } catch (const RunError& e) {  // the domain's errors are thrown by every rank together
+      throw StopError(std::string(e.what()) + " " + where());
+    }
     dt = choose_dt();
     with_kernel<D>(kernel, [&](const auto& k) { advance(k); });
     t += dt;
@@ -489,6 +572,8 @@ struct Simulation<D>::Impl {
                               {"total", rss_sum},
                               {"per_particle", rss_sum / std::max<double>(1.0, c.total())}};
     j["repartitions"] = domain.repartition_count();
+    j["cfl_violations"] = {{"steps", cfl_violations}, {"worst_dt_over_limit", cfl_worst_ratio}};
+    if (!restarted_from.empty()) j["restarted_from"] = restarted_from.string();
     j["provenance"] = {{"version", SISPH_VERSION},
                        {"git_commit", SISPH_GIT_COMMIT},
                        {"command_line", options.command_line},
@@ -497,28 +582,134 @@ struct Simulation<D>::Impl {
   }
 
   void run() {
-    record_probes();
-    write_particles();
-    next_output = scene.output.interval;
     const double eps = 1e-9 * scene.time.end;
-    while (t < scene.time.end - eps) {
-      step();
+    if (!restarted) {
       record_probes();
-      if (nstep % scene.output.progress_every == 0) progress_line();
-      if (scene.output.interval > 0.0 && t >= next_output - eps) {
-        write_particles();
-        while (next_output <= t + eps) next_output += scene.output.interval;
+      write_particles();
+      next_output = scene.output.interval;
+      next_checkpoint = scene.output.checkpoint_interval;
+    }
+    try {
+      while (t < scene.time.end - eps) {
+        step();
+        record_probes();
+        if (nstep % scene.output.progress_every == 0) progress_line();
+        if (scene.output.interval > 0.0 && t >= next_output - eps) {
+          write_particles();
+          while (next_output <= t + eps) next_output += scene.output.interval;
+        }
+        checkpoint_if_due(eps);
       }
+    } catch (const StopError& e) {
+      write_failed_state(e.what());
+      throw;
     }
     if (last_output_step != nstep) write_particles();
     progress_line();
     write_summary();
   }
+
+  // ---- Checkpoints (io/checkpoint.hpp, docs/reliability.md) ------------------------------------
+
+  /// At the end of a step: a checkpoint when the interval is due or any rank got SIGUSR1.
+  void checkpoint_if_due(double eps) {
+    const int asked = all_max(comm, g_checkpoint_requested.exchange(false) ? 1 : 0);
+    const double every = scene.output.checkpoint_interval;
+    const bool due = every > 0.0 && t >= next_checkpoint - eps;
+    if (due)
+      while (next_checkpoint <= t + eps) next_checkpoint += every;
+    if ((asked == 0 && !due) || options.out_dir.empty()) return;
+    save_checkpoint(options.out_dir / "checkpoint.h5", asked != 0 ? "signal" : "interval");
+    if (rank == 0 && options.progress)
+      std::printf("checkpoint at step %ld, t = %.6g s: %s\n", nstep, t,
+                  (options.out_dir / "checkpoint.h5").c_str());
+  }
+
+  void save_checkpoint(const std::filesystem::path& file, const std::string& reason) {
+    PhaseTimer timer(times.output, step_events().output);
+    CheckpointHeader hd;
+    hd.scene = scene.name;
+    hd.dimension = D;
+    hd.ranks = nranks;
+    hd.time = t;
+    hd.step = nstep;
+    hd.dt = dt;
+    hd.next_output = next_output;
+    hd.next_checkpoint = next_checkpoint;
+    hd.last_output_step = last_output_step;
+    hd.outputs_written = writer ? writer->outputs_written() : 0;
+    hd.repartitions = domain.repartition_count();
+    hd.reason = reason;
+    sisph::write_checkpoint<D>(comm, file, hd, P, domain.partition_state(), ppe_its);
+  }
+
+  /// The failing state of a stopped run, for diagnosis: failed_state.h5 (the checkpoint format),
+  /// never the checkpoint itself. A failure to write it is reported and does not hide the stop.
+  void write_failed_state(const std::string& why) {
+    if (options.out_dir.empty()) return;
+    const auto file = options.out_dir / "failed_state.h5";
+    try {
+      save_checkpoint(file, "failure: " + why);
+      if (rank == 0) std::fprintf(stderr, "sisph: the failing state is in %s\n", file.c_str());
+    } catch (const std::exception& e) {
+      if (rank == 0)
+        std::fprintf(stderr, "sisph: could not write the failing state: %s\n", e.what());
+    }
+  }
+
+  /// Replaces the particle generation of a fresh start: the particles, clocks, schedules and (at
+  /// the same rank count) the partition of the checkpoint; output files of the run continue when
+  /// the output folder is the run's own.
+  void restore(const std::filesystem::path& file) {
+    CheckpointState<D> st = read_checkpoint<D>(comm, file);
+    const CheckpointHeader& hd = st.header;
+    if (hd.scene != scene.name)
+      throw InputError("checkpoint " + file.string() + " belongs to scene '" + hd.scene +
+                       "', not to '" + scene.name + "'");
+    P = std::move(st.particles);
+    if (st.same_rank_count)
+      domain.restore_partition_state(st.partition, static_cast<int>(hd.repartitions));
+    t = hd.time;
+    nstep = static_cast<long>(hd.step);
+    dt = hd.dt;
+    next_output = hd.next_output;
+    next_checkpoint = hd.next_checkpoint;
+    last_output_step = static_cast<long>(hd.last_output_step);
+    ppe_its = std::move(st.ppe_iterations);
+    restarted = true;
+    restarted_from = file;
+    if (options.out_dir.empty()) return;
+    // The run's own folder holds its earlier outputs: continue them; another folder starts anew.
+    const auto outputs = static_cast<int>(hd.outputs_written);
+    int continues = 0;
+    if (rank == 0) {
+      std::error_code ec;
+      continues = outputs > 0 && std::filesystem::exists(
+                                     options.out_dir / particle_file_name(outputs - 1), ec)
+                      ? 1
+                      : 0;
+    }
+    MPI_Bcast(&continues, 1, MPI_INT, 0, comm);
+    if (scene.output.particles) {
+      writer = std::make_unique<ParticleWriter>(comm, options.out_dir, D);
+      if (continues != 0) writer->resume(outputs);
+    }
+    std::error_code ec;
+    if (rank == 0 && std::filesystem::exists(options.out_dir / "probes.csv", ec)) {
+      std::vector<std::string> cols{"time"};
+      for (const auto& pr : scene.probes) cols.push_back(pr.name);
+      probes_csv = CsvWriter::resume(options.out_dir / "probes.csv", cols, t);
+    }
+  }
 };
 
 template <int D>
 Simulation<D>::Simulation(MPI_Comm comm, const Scene& scene, RunOptions options)
-    : impl_(std::make_unique<Impl>(comm, scene, std::move(options))) {}
+    : impl_(std::make_unique<Impl>(comm, scene, std::move(options), std::filesystem::path{})) {}
+template <int D>
+Simulation<D>::Simulation(MPI_Comm comm, const Scene& scene, RunOptions options,
+                          const std::filesystem::path& checkpoint)
+    : impl_(std::make_unique<Impl>(comm, scene, std::move(options), checkpoint)) {}
 template <int D>
 Simulation<D>::~Simulation() = default;
 template <int D>
@@ -574,14 +765,34 @@ void Simulation<D>::write_summary() {
   impl_->write_summary();
 }
 
+template <int D>
+void Simulation<D>::write_checkpoint(const std::filesystem::path& file, const std::string& reason) {
+  impl_->save_checkpoint(file, reason);
+}
+template <int D>
+long Simulation<D>::cfl_violations() const {
+  return impl_->cfl_violations;
+}
+
+void install_checkpoint_signal_handler() {
+  struct sigaction sa {};
+  sa.sa_handler = &on_checkpoint_signal;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = SA_RESTART;
+  sigaction(SIGUSR1, &sa, nullptr);
+}
+
+void request_checkpoint() { g_checkpoint_requested.store(true); }
+
 template class Simulation<2>;
 template class Simulation<3>;
 
-void run_scene(MPI_Comm comm, const Scene& scene, const RunOptions& options) {
+void run_scene(MPI_Comm comm, const Scene& scene, const RunOptions& options,
+               const std::filesystem::path& checkpoint) {
   if (scene.dimension == 2)
-    Simulation<2>(comm, scene, options).run();
+    Simulation<2>(comm, scene, options, checkpoint).run();
   else
-    Simulation<3>(comm, scene, options).run();
+    Simulation<3>(comm, scene, options, checkpoint).run();
 }
 
 }  // namespace sisph

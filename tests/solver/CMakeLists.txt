@@ -1,5 +1,9 @@
 sisph_test(NAME test_rank_invariance SOURCES test_rank_invariance.cpp
            LIBS sisph::config sisph::solver RANKS 1 2 4 LABELS mpi TIMEOUT 900)
+# Checkpoint/restart: bitwise continuation at the same rank count, front and pressures at half
+# the rank count (skipped at 1 rank).
+sisph_test(NAME test_checkpoint SOURCES test_checkpoint.cpp ../io/temp_dir.cpp
+           LIBS sisph::config sisph::solver RANKS 1 2 4 LABELS mpi TIMEOUT 900)
 sisph_test(NAME test_solver_options SOURCES test_solver_options.cpp
            LIBS sisph::config sisph::solver LABELS unit)
 

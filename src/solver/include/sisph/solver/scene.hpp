@@ -65,6 +65,9 @@ struct OutputParams {
   double interval = 0.05;   ///< particle output interval [s]; 0 = only the initial and final state
   bool particles = true;    ///< write HDF5 + XDMF particle files
   int progress_every = 50;  ///< steps between progress lines
+  /// Checkpoint interval [s] (checkpoint.h5 in the output folder); 0 = no interval checkpoints
+  /// (SIGUSR1 still writes one).
+  double checkpoint_interval = 0.0;
 };
 
 /// A block of fluid particles on a lattice of spacing d0 filling [min, max].

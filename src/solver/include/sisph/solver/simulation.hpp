@@ -31,6 +31,13 @@ template <int D>
 class Simulation {
  public:
   Simulation(MPI_Comm comm, const Scene& scene, RunOptions options = {});
+  /// Continues the run saved in `checkpoint` (io/checkpoint.hpp) instead of generating particles.
+  /// At the rank count that wrote it every particle returns to its rank and the partition is
+  /// restored, so the continuation equals the uninterrupted run; at another rank count the domain
+  /// distributes the particles. Throws InputError if the checkpoint is unreadable or belongs to
+  /// another scene.
+  Simulation(MPI_Comm comm, const Scene& scene, RunOptions options,
+             const std::filesystem::path& checkpoint);
   ~Simulation();
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
@@ -56,13 +63,26 @@ class Simulation {
   [[nodiscard]] std::string solver_description() const;
   /// Writes summary.json into the output folder (collective; rank 0 writes).
   void write_summary();
+  /// Writes the complete state to `file` (io/checkpoint.hpp; temporary name, then renamed).
+  /// Collective.
+  void write_checkpoint(const std::filesystem::path& file, const std::string& reason);
+  /// Steps whose fixed dt exceeded the CFL limit (always 0 with an adaptive dt).
+  [[nodiscard]] long cfl_violations() const;
 
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
 
+/// Installs a SIGUSR1 handler that asks every running Simulation to write a checkpoint at the end
+/// of its current step (the ranks agree by a reduction, so they write together).
+void install_checkpoint_signal_handler();
+/// What the handler does: asks for a checkpoint at the end of the current step (this process).
+void request_checkpoint();
+
 /// Runs a scene to its end time with outputs in options.out_dir (dimension from the scene).
-void run_scene(MPI_Comm comm, const Scene& scene, const RunOptions& options);
+/// With a `checkpoint`, continues that run instead.
+void run_scene(MPI_Comm comm, const Scene& scene, const RunOptions& options,
+               const std::filesystem::path& checkpoint = {});
 
 }  // namespace sisph

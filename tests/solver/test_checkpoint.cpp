@@ -1,0 +1,177 @@
+// Checkpoint and restart of a small 2D dam break (d0 = 4 cm, fixed dt = 1 ms, PPE rtol 1e-12):
+// - at the same rank count, 100 steps + checkpoint + restart + 100 steps equal 200 steps straight
+//   to 1e-12 relative (position, velocity, pressure of every particle; time and step count);
+// - at another rank count (half this one; registered at 2 and 4 ranks), the continuation keeps the
+//   dam-break front within 1 d0 and the probe pressures within 3 % of rho g H (RMS over the steps)
+//   of the straight run;
+// - the checkpoint holds every per-particle field with its owner rank, and a checkpoint of another
+//   scene is refused with an InputError.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+
+#include "../io/temp_dir.hpp"
+#include "sisph/config/scene_loader.hpp"
+#include "sisph/core/error.hpp"
+#include "sisph/core/mpi.hpp"
+#include "sisph/io/checkpoint.hpp"
+#include "sisph/solver/simulation.hpp"
+
+using namespace sisph;
+
+namespace {
+
+using State = std::map<std::int64_t, std::array<double, 5>>;  // gid -> x, y, u, v, p
+
+/// Every owned particle's state on rank 0 of `comm` (test only: small N).
+State gather(MPI_Comm comm, const Particles<2>& p) {
+  std::vector<double> local;
+  for (std::size_t i = 0; i < p.n_owned; ++i)
+    local.insert(local.end(), {static_cast<double>(p.gid[i]), p.x[i][0], p.x[i][1], p.v[i][0],
+                               p.v[i][1], p.p[i]});
+  int n = static_cast<int>(local.size());
+  const int size = comm_size(comm);
+  std::vector<int> counts(size), displs(size, 0);
+  MPI_Gather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm);
+  for (int r = 1; r < size; ++r) displs[r] = displs[r - 1] + counts[r - 1];
+  std::vector<double> all(comm_rank(comm) == 0 ? displs.back() + counts.back() : 0);
+  MPI_Gatherv(local.data(), n, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE, 0,
+              comm);
+  State s;
+  for (std::size_t k = 0; k + 6 <= all.size(); k += 6)
+    s[static_cast<std::int64_t>(all[k])] = {all[k + 1], all[k + 2], all[k + 3], all[k + 4],
+                                            all[k + 5]};
+  return s;
+}
+
+/// Largest difference of each quantity relative to its largest magnitude in `ref`.
+double worst_relative(const State& ref, const State& got) {
+  std::array<double, 5> scale{0, 0, 0, 0, 0};
+  for (const auto& [g, v] : ref)
+    for (int k = 0; k < 5; ++k) scale[k] = std::max(scale[k], std::abs(v[k]));
+  double worst = 0.0;
+  for (const auto& [g, v] : ref) {
+    const auto it = got.find(g);
+    if (it == got.end()) return 1.0;
+    for (int k = 0; k < 5; ++k)
+      worst = std::max(worst, std::abs(it->second[k] - v[k]) / std::max(scale[k], 1e-300));
+  }
+  return worst;
+}
+
+Scene small_dambreak() {
+  return load_scene(
+      std::string(SISPH_SOURCE_DIR) + "/inputs/dambreak_2d.yaml",
+      {"particles.spacing=0.04", "time.dt=0.001", "pressure.rtol=1e-12", "time.end=1"});
+}
+
+const RunOptions kQuiet{{}, {}, false};
+
+}  // namespace
+
+TEST(Checkpoint, RestartAtSameRankCountContinuesBitwise) {
+  const Scene scene = small_dambreak();
+  const int rank = comm_rank(MPI_COMM_WORLD);
+  test::SharedTempDir dir(MPI_COMM_WORLD);
+  const auto file = dir.path() / "checkpoint.h5";
+
+  Simulation<2> straight(MPI_COMM_WORLD, scene, kQuiet);
+  for (int s = 0; s < 200; ++s) straight.step();
+  const State ref = gather(MPI_COMM_WORLD, straight.particles());
+
+  {
+    Simulation<2> first(MPI_COMM_WORLD, scene, kQuiet);
+    for (int s = 0; s < 100; ++s) first.step();
+    first.write_checkpoint(file, "test");
+  }
+  EXPECT_FALSE(std::filesystem::exists(file.string() + ".tmp"));
+  Simulation<2> cont(MPI_COMM_WORLD, scene, kQuiet, file);
+  EXPECT_EQ(cont.steps(), 100);
+  for (int s = 0; s < 100; ++s) cont.step();
+  EXPECT_EQ(cont.steps(), straight.steps());
+  EXPECT_EQ(cont.time(), straight.time());
+  EXPECT_EQ(cont.ppe_iterations(), straight.ppe_iterations());
+  const State got = gather(MPI_COMM_WORLD, cont.particles());
+  if (rank == 0) {
+    ASSERT_EQ(got.size(), ref.size());
+    const double worst = worst_relative(ref, got);
+    std::printf("200 steps vs 100 + restart + 100 at %d ranks: worst relative difference %.3e\n",
+                comm_size(MPI_COMM_WORLD), worst);
+    EXPECT_LE(worst, 1e-12);
+  }
+}
+
+TEST(Checkpoint, HoldsEveryFieldAndOwner) {
+  const Scene scene = small_dambreak();
+  test::SharedTempDir dir(MPI_COMM_WORLD);
+  const auto file = dir.path() / "checkpoint.h5";
+  Simulation<2> sim(MPI_COMM_WORLD, scene, kQuiet);
+  for (int s = 0; s < 3; ++s) sim.step();
+  sim.write_checkpoint(file, "test");
+  const auto st = read_checkpoint<2>(MPI_COMM_WORLD, file);
+  EXPECT_TRUE(st.same_rank_count);
+  EXPECT_EQ(st.header.scene, scene.name);
+  EXPECT_EQ(st.header.step, 3);
+  EXPECT_EQ(st.header.time, sim.time());
+  EXPECT_EQ(st.header.reason, "test");
+  const auto& p = sim.particles();
+  ASSERT_EQ(st.particles.n_owned, p.n_owned);
+  for (std::size_t i = 0; i < p.n_owned; ++i) {
+    ASSERT_EQ(st.particles.gid[i], p.gid[i]) << "particle order differs at " << i;
+    EXPECT_EQ(st.particles.x[i], p.x[i]);
+    EXPECT_EQ(st.particles.v[i], p.v[i]);
+    EXPECT_EQ(st.particles.p[i], p.p[i]);
+    EXPECT_EQ(st.particles.kind[i], p.kind[i]);
+    EXPECT_EQ(st.particles.tag[i], p.tag[i]);
+  }
+  if (comm_size(MPI_COMM_WORLD) > 1) {
+    EXPECT_FALSE(st.partition.empty());
+  }
+  Scene other = scene;
+  other.name = "another_scene";
+  EXPECT_THROW(Simulation<2>(MPI_COMM_WORLD, other, kQuiet, file), InputError);
+}
+
+TEST(Checkpoint, RestartAtAnotherRankCountKeepsFrontAndPressure) {
+  const int size = comm_size(MPI_COMM_WORLD), rank = comm_rank(MPI_COMM_WORLD);
+  if (size < 2) GTEST_SKIP() << "needs 2 or more ranks (registered at 2 and 4)";
+  const Scene scene = small_dambreak();
+  const double d0 = scene.particles.spacing, rho_g_h = 1000 * 9.81 * 2.0;
+  test::SharedTempDir dir(MPI_COMM_WORLD);
+  const auto file = dir.path() / "checkpoint.h5";
+
+  std::vector<std::vector<double>> ref;
+  {
+    Simulation<2> straight(MPI_COMM_WORLD, scene, kQuiet);
+    for (int s = 0; s < 200; ++s) {
+      straight.step();
+      if (s == 99) straight.write_checkpoint(file, "test");
+      if (s >= 100) ref.push_back(straight.probe_values());
+    }
+  }
+  // The continuation runs on the lower half of the ranks.
+  MPI_Comm half = MPI_COMM_NULL;
+  MPI_Comm_split(MPI_COMM_WORLD, rank < size / 2 ? 0 : MPI_UNDEFINED, rank, &half);
+  if (half != MPI_COMM_NULL) {
+    Simulation<2> cont(half, scene, kQuiet, file);
+    ASSERT_EQ(cont.steps(), 100);
+    double max_front = 0.0, sq_right = 0.0, sq_base = 0.0;
+    for (std::size_t s = 0; s < ref.size(); ++s) {
+      cont.step();
+      const auto v = cont.probe_values();
+      max_front = std::max(max_front, std::abs(v[0] - ref[s][0]));
+      sq_right += std::pow(v[2] - ref[s][2], 2);
+      sq_base += std::pow(v[3] - ref[s][3], 2);
+    }
+    const double n = static_cast<double>(ref.size());
+    const double rms_right = std::sqrt(sq_right / n), rms_base = std::sqrt(sq_base / n);
+    if (rank == 0)
+      std::printf("restart at %d of %d ranks: front within %.4f m, pressure RMS %.3g / %.3g Pa\n",
+                  size / 2, size, max_front, rms_right, rms_base);
+    EXPECT_LE(max_front, d0);
+    EXPECT_LE(rms_right, 0.03 * rho_g_h);
+    EXPECT_LE(rms_base, 0.03 * rho_g_h);
+    MPI_Comm_free(&half);
+  }
+}
