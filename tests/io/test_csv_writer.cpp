@@ -129,3 +129,23 @@ TEST(CsvWriter, Errors) {
 }
 
 }  // namespace
+
+TEST(CsvWriter, ResumeKeepsRowsUpToTheRestartTimeAndAppends) {
+  sisph::test::SharedTempDir dir(MPI_COMM_WORLD);
+  if (!is_rank0()) return;
+  const auto file = dir.path() / "probes.csv";
+  {
+    sisph::CsvWriter csv(file, {"time", "p"});
+    for (double t : {0.0, 0.1, 0.2, 0.3}) csv.row({t, 10 * t});
+  }
+  {
+    // A restart from t = 0.2: the row at 0.3 was written after the checkpoint and goes.
+    auto csv = sisph::CsvWriter::resume(file, {"time", "p"}, 0.2);
+    EXPECT_EQ(read_text(file), "time,p\n0,0\n0.1,1\n0.2,2\n");
+    csv.row({0.25, 2.5});
+  }
+  EXPECT_EQ(read_text(file), "time,p\n0,0\n0.1,1\n0.2,2\n0.25,2.5\n");
+  EXPECT_THROW((void)sisph::CsvWriter::resume(file, {"time", "q"}, 1.0), std::runtime_error);
+  EXPECT_THROW((void)sisph::CsvWriter::resume(dir.path() / "none.csv", {"time"}, 1.0),
+               std::runtime_error);
+}

@@ -613,3 +613,37 @@ TEST(ParticleReader, ErrorsNameTheFileAndDataset) {
 }
 
 }  // namespace
+
+TEST(ParticleWriter, ResumeContinuesNumberingAndIndex) {
+  const MPI_Comm comm = MPI_COMM_WORLD;
+  const int rank = rank_of(comm);
+  const int size = size_of(comm);
+  sisph::test::SharedTempDir dir(comm);
+  const int dim = 2;
+  std::vector<int> counts;
+  for (int r = 0; r < size; ++r) counts.push_back(3 + r);
+  LocalSet local(dim, first_index(counts, rank), counts[static_cast<std::size_t>(rank)]);
+  {
+    ParticleWriter first(comm, dir.path(), dim);
+    for (int k = 0; k < 3; ++k) first.write(0.1 * k, 10 * k, local.x, local.fields);
+  }
+  // A run restarted after its second output: the third file is replaced, the index lists three.
+  ParticleWriter writer(comm, dir.path(), dim);
+  writer.resume(2);
+  EXPECT_EQ(writer.outputs_written(), 2);
+  writer.write(0.15, 15, local.x, local.fields);
+  EXPECT_EQ(writer.outputs_written(), 3);
+  EXPECT_THROW(ParticleWriter(comm, dir.path() / "missing", dim).resume(1), std::runtime_error);
+  if (rank != 0) return;
+  EXPECT_EQ(sisph::read_particle_header(dir.path() / sisph::particle_file_name(2)).step, 15);
+  std::unique_ptr<XmlNode> root;
+  ASSERT_NO_THROW(root = parse_file(writer.xdmf_path()));
+  const auto grids = root->one("Domain").one("Grid").all("Grid");
+  ASSERT_EQ(grids.size(), 3U);
+  const std::vector<std::string> steps{"0", "10", "15"};
+  for (std::size_t k = 0; k < 3; ++k) {
+    EXPECT_EQ(grids[k]->one("Information").attr("Value"), steps[k]);
+    // Every field of the file is in the index, also for the entries read back.
+    EXPECT_EQ(grids[k]->all("Attribute").size(), local.fields.size());
+  }
+}

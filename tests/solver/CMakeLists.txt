@@ -19,6 +19,13 @@ if(TARGET sisph)
                    --set time.end=0.01 --set particles.spacing=0.05 -log_view -ppe_ksp_type gmres)
   set_tests_properties(app_run_log_view PROPERTIES LABELS mpi
     PASS_REGULAR_EXPRESSION "PPE solve.*-ppe_ksp_type gmres|PPE solve")
+  foreach(mode kill ppe signal)
+    add_test(NAME app_checkpoint_${mode}
+             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/app_checkpoint.sh ${mode} $<TARGET_FILE:sisph>
+                     "${MPIEXEC_EXECUTABLE} --oversubscribe" ${CMAKE_SOURCE_DIR}/inputs/dambreak_2d.yaml
+                     ${CMAKE_BINARY_DIR}/app_checkpoint_${mode})
+    set_tests_properties(app_checkpoint_${mode} PROPERTIES LABELS mpi PROCESSORS 2 TIMEOUT 300)
+  endforeach()
   add_test(NAME app_bad_scene_exit_2
            COMMAND sh -c "$<TARGET_FILE:sisph> check ${CMAKE_SOURCE_DIR}/inputs/dambreak_2d.yaml --set particles.spcing=1; test $? -eq 2")
   set_tests_properties(app_bad_scene_exit_2 PROPERTIES LABELS unit)
