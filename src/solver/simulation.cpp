@@ -229,9 +229,9 @@ struct Simulation<D>::Impl {
         if (cfl_violations == 1 && rank == 0)
           std::fprintf(stderr,
                        "sisph: warning: the fixed dt %.3e s exceeds the CFL limit %.3e s "
-                       "(cfl %.3g, max fluid speed %.3g m/s) at step %ld, t = %.6g s; further "
+                       "(cfl %.3g, max fluid speed %.3g m/s) in step %ld (t = %.6g s); further "
                        "violations are counted in summary.json\n",
-                       fixed, limit, scene.time.cfl, vmax, nstep, t);
+                       fixed, limit, scene.time.cfl, vmax, nstep + 1, t);
       }
     }
     return fixed;

@@ -4,6 +4,8 @@ sisph_test(NAME test_rank_invariance SOURCES test_rank_invariance.cpp
 # the rank count (skipped at 1 rank).
 sisph_test(NAME test_checkpoint SOURCES test_checkpoint.cpp ../io/temp_dir.cpp
            LIBS sisph::config sisph::solver RANKS 1 2 4 LABELS mpi TIMEOUT 900)
+sisph_test(NAME test_guards SOURCES test_guards.cpp ../io/temp_dir.cpp
+           LIBS sisph::config sisph::solver nlohmann_json::nlohmann_json RANKS 1 2 LABELS mpi)
 sisph_test(NAME test_solver_options SOURCES test_solver_options.cpp
            LIBS sisph::config sisph::solver LABELS unit)
 
