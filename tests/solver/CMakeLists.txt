@@ -28,6 +28,11 @@ if(TARGET sisph)
                      ${CMAKE_BINARY_DIR}/app_checkpoint_${mode})
     set_tests_properties(app_checkpoint_${mode} PROPERTIES LABELS mpi PROCESSORS 2 TIMEOUT 300)
   endforeach()
+  # An output folder that cannot be created: exit 2, the message and nothing else.
+  add_test(NAME app_unwritable_output_exit_2
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/app_unwritable_output.sh $<TARGET_FILE:sisph>
+                   ${CMAKE_SOURCE_DIR}/inputs/dambreak_2d.yaml ${CMAKE_BINARY_DIR}/app_unwritable)
+  set_tests_properties(app_unwritable_output_exit_2 PROPERTIES LABELS unit)
   add_test(NAME app_bad_scene_exit_2
            COMMAND sh -c "$<TARGET_FILE:sisph> check ${CMAKE_SOURCE_DIR}/inputs/dambreak_2d.yaml --set particles.spcing=1; test $? -eq 2")
   set_tests_properties(app_bad_scene_exit_2 PROPERTIES LABELS unit)
