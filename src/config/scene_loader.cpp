@@ -4,6 +4,7 @@
 // the dotted path and source position of what it reads, so every error names FILE:LINE: KEY.
 #include "sisph/config/scene_loader.hpp"
 
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -955,15 +956,71 @@ void apply_override(YAML::Node root, const Override& ov, const Reader& r) {
   }
 }
 
+/// Records whether a YAML document has content, and where it starts.
+class ContentProbe : public YAML::EventHandler {
+ public:
+  bool content = false;
+  YAML::Mark mark;
+  void OnDocumentStart(const YAML::Mark& /*m*/) override { content = false; }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& /*m*/, YAML::anchor_t /*a*/) override {}
+  void OnAlias(const YAML::Mark& m, YAML::anchor_t /*a*/) override { seen(m); }
+  void OnScalar(const YAML::Mark& m, const std::string& /*tag*/, YAML::anchor_t /*a*/,
+                const std::string& /*value*/) override {
+    seen(m);
+  }
+  void OnSequenceStart(const YAML::Mark& m, const std::string& /*tag*/, YAML::anchor_t /*a*/,
+                       YAML::EmitterStyle::value /*style*/) override {
+    seen(m);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& m, const std::string& /*tag*/, YAML::anchor_t /*a*/,
+                  YAML::EmitterStyle::value /*style*/) override {
+    seen(m);
+  }
+  void OnMapEnd() override {}
+
+ private:
+  void seen(const YAML::Mark& m) {
+    if (!content) mark = m;
+    content = true;
+  }
+};
+
+/// The scene's YAML document, and where a second, non-empty one starts (if there is one).
+/// YAML::LoadAll is not used: in yaml-cpp up to 0.8 it never returns on some malformed input (a
+/// stray `,` after a document yields empty documents forever; jbeder/yaml-cpp#1040, fixed
+/// upstream by #1319, which stops at the first empty document). The documents after the first are
+/// scanned the same way here, and stop at the first empty one (a trailing `---` is one).
+struct Documents {
+  YAML::Node first;
+  std::optional<YAML::Mark> second;
+};
+
+Documents load_documents(const std::string& text) {
+  Documents d;
+  d.first = YAML::Load(text);
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  ContentProbe probe;
+  for (int index = 0; parser.HandleNextDocument(probe) && probe.content; ++index) {
+    if (index > 0) {
+      d.second = probe.mark;
+      break;
+    }
+  }
+  return d;
+}
+
 Scene parse_impl(const std::string& text, const std::string& source,
                  const std::string& default_name, const std::vector<std::string>& raw_overrides) {
   std::vector<Override> overrides;
   const Reader r(source, overrides);
   for (const auto& o : raw_overrides) overrides.push_back(parse_override(o));
 
-  std::vector<YAML::Node> docs;
+  Documents docs;
   try {
-    docs = YAML::LoadAll(text);
+    docs = load_documents(text);
   } catch (const YAML::Exception& e) {
     std::string msg = source;
     if (!e.mark.is_null())
@@ -973,14 +1030,12 @@ Scene parse_impl(const std::string& text, const std::string& source,
       msg += ": YAML syntax error: ";
     throw InputError(msg + e.msg);
   }
-  // A trailing `---` yields an empty extra document, which is harmless.
-  for (std::size_t i = 1; i < docs.size(); ++i)
-    if (!docs[i].IsNull())
-      r.fail(docs[i].Mark(), "", "a scene file holds one YAML document, found a second one");
-  if (docs.empty() || docs[0].IsNull())
+  if (docs.second)
+    r.fail(*docs.second, "", "a scene file holds one YAML document, found a second one");
+  if (!docs.first || docs.first.IsNull())
     throw InputError(source + ":1: the scene is empty (it needs at least dimension, domain, " +
                      "particles, time and geometry)");
-  YAML::Node root = docs[0];
+  YAML::Node root = docs.first;
   if (!root.IsMap())
     r.fail(root.Mark(), "", "the scene must be a mapping of keys, got " + describe(root));
 
