@@ -12,12 +12,22 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 option(SISPH_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(SISPH_BUILD_TESTS "Build the test suite" ON)
+option(SISPH_FUZZ "Build the libFuzzer target for the scene parser (clang; not in CI)" OFF)
 
 # Warnings are errors for our own targets (applied through sisph_warnings).
 add_library(sisph_warnings INTERFACE)
 target_compile_options(sisph_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror -Wno-unused-parameter)
 if(SISPH_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(SISPH_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SISPH_FUZZ needs clang (-DCMAKE_CXX_COMPILER=clang++)")
+  endif()
+  # Coverage for the fuzzer in every library; ASan + UBSan turn memory and UB errors into crashes.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -44,6 +54,11 @@ endif()
 include(cmake/SisphModule.cmake)
 add_subdirectory(src)
 add_subdirectory(apps)
+if(SISPH_FUZZ)
+  add_executable(fuzz_scene tests/fuzz/fuzz_scene.cpp)
+  target_link_libraries(fuzz_scene PRIVATE sisph::config sisph_warnings)
+  target_link_options(fuzz_scene PRIVATE -fsanitize=fuzzer)
+endif()
 
 if(SISPH_BUILD_TESTS)
   enable_testing()
