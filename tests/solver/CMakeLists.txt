@@ -1,5 +1,11 @@
 sisph_test(NAME test_rank_invariance SOURCES test_rank_invariance.cpp
            LIBS sisph::config sisph::solver RANKS 1 2 4 LABELS mpi TIMEOUT 900)
+# Checkpoint/restart: bitwise continuation at the same rank count, front and pressures at half
+# the rank count (skipped at 1 rank).
+sisph_test(NAME test_checkpoint SOURCES test_checkpoint.cpp ../io/temp_dir.cpp
+           LIBS sisph::config sisph::solver RANKS 1 2 4 LABELS mpi TIMEOUT 900)
+sisph_test(NAME test_guards SOURCES test_guards.cpp ../io/temp_dir.cpp
+           LIBS sisph::config sisph::solver nlohmann_json::nlohmann_json RANKS 1 2 LABELS mpi)
 sisph_test(NAME test_solver_options SOURCES test_solver_options.cpp
            LIBS sisph::config sisph::solver LABELS unit)
 
@@ -15,6 +21,18 @@ if(TARGET sisph)
                    --set time.end=0.01 --set particles.spacing=0.05 -log_view -ppe_ksp_type gmres)
   set_tests_properties(app_run_log_view PROPERTIES LABELS mpi
     PASS_REGULAR_EXPRESSION "PPE solve.*-ppe_ksp_type gmres|PPE solve")
+  foreach(mode kill ppe signal)
+    add_test(NAME app_checkpoint_${mode}
+             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/app_checkpoint.sh ${mode} $<TARGET_FILE:sisph>
+                     "${MPIEXEC_EXECUTABLE} --oversubscribe" ${CMAKE_SOURCE_DIR}/inputs/dambreak_2d.yaml
+                     ${CMAKE_BINARY_DIR}/app_checkpoint_${mode})
+    set_tests_properties(app_checkpoint_${mode} PROPERTIES LABELS mpi PROCESSORS 2 TIMEOUT 300)
+  endforeach()
+  # An output folder that cannot be created: exit 2, the message and nothing else.
+  add_test(NAME app_unwritable_output_exit_2
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/app_unwritable_output.sh $<TARGET_FILE:sisph>
+                   ${CMAKE_SOURCE_DIR}/inputs/dambreak_2d.yaml ${CMAKE_BINARY_DIR}/app_unwritable)
+  set_tests_properties(app_unwritable_output_exit_2 PROPERTIES LABELS unit)
   add_test(NAME app_bad_scene_exit_2
            COMMAND sh -c "$<TARGET_FILE:sisph> check ${CMAKE_SOURCE_DIR}/inputs/dambreak_2d.yaml --set particles.spcing=1; test $? -eq 2")
   set_tests_properties(app_bad_scene_exit_2 PROPERTIES LABELS unit)
