@@ -11,6 +11,7 @@
 #include <system_error>
 #include <type_traits>
 
+#include "hdf5_handle.hpp"
 #include "sisph/core/error.hpp"
 #include "sisph/core/mpi.hpp"
 
@@ -21,28 +22,7 @@ namespace {
 constexpr const char* kFormat = "sisph-checkpoint";
 constexpr int kVersion = 1;
 
-/// Owns one HDF5 identifier.
-class Id {
- public:
-  Id(hid_t id, herr_t (*closer)(hid_t), const std::string& what) : id_(id), closer_(closer) {
-    if (id_ < 0) throw std::runtime_error(what);
-  }
-  ~Id() {
-    if (id_ >= 0) closer_(id_);
-  }
-  Id(const Id&) = delete;
-  Id& operator=(const Id&) = delete;
-  [[nodiscard]] hid_t get() const { return id_; }
-  void close(const std::string& what) {
-    const herr_t s = closer_(id_);
-    id_ = -1;
-    if (s < 0) throw std::runtime_error(what);
-  }
-
- private:
-  hid_t id_;
-  herr_t (*closer_)(hid_t);
-};
+using Id = io_detail::Handle;
 
 void check(herr_t s, const std::string& what) {
   if (s < 0) throw std::runtime_error(what);

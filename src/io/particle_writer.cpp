@@ -14,39 +14,17 @@
 #include <type_traits>
 #include <utility>
 
+#include "hdf5_handle.hpp"
 #include "sisph/core/mpi.hpp"
 
 namespace sisph {
 
 namespace {
 
+using io_detail::Handle;
+
 /// Element type of a field as stored in the file (and in the XDMF NumberType/Precision).
 enum class ElemType { Float64, Int32, Int64 };
-
-/// Owns one HDF5 identifier and closes it on scope exit. Destructors cannot report a failed close,
-/// so the file itself (whose close flushes the data) is closed explicitly with close().
-class Handle {
- public:
-  using Closer = herr_t (*)(hid_t);
-  Handle(hid_t id, Closer closer, const std::string& what) : id_(id), closer_(closer) {
-    if (id_ < 0) throw std::runtime_error(what);
-  }
-  ~Handle() {
-    if (id_ >= 0) closer_(id_);
-  }
-  Handle(const Handle&) = delete;
-  Handle& operator=(const Handle&) = delete;
-  [[nodiscard]] hid_t get() const { return id_; }
-  void close(const std::string& what) {
-    const herr_t status = closer_(id_);
-    id_ = -1;
-    if (status < 0) throw std::runtime_error(what);
-  }
-
- private:
-  hid_t id_;
-  Closer closer_;
-};
 
 void check(herr_t status, const std::string& what) {
   if (status < 0) throw std::runtime_error(what);

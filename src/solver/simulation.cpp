@@ -225,9 +225,11 @@ struct Simulation<D>::Impl {
   }
 
   /// Field u with the owned wall entries from their markers, then refreshed on the ghosts.
-  void marker_velocity(std::vector<Vec<D>>& u, std::span<const WallState<D>> state) {
+  void marker_velocity(std::vector<Vec<D>>& u, std::span<const WallState<D>> state,
+                       bool mirror_normal) {
     apply_marker_velocity<D>(markers, std::span<const Kind>(P.kind),
-                             std::span<const std::int32_t>(P.tag), state, std::span<Vec<D>>(u));
+                             std::span<const std::int32_t>(P.tag), state, std::span<Vec<D>>(u),
+                             mirror_normal);
     halo.gather(u);
   }
 
@@ -308,7 +310,7 @@ struct Simulation<D>::Impl {
       }
       // Wall velocities from the markers: the no-slip / slip condition of the viscous term.
       std::vector<Vec<D>> vm(P.v);
-      marker_velocity(vm, now);
+      marker_velocity(vm, now, true);
       const auto lap = laplacian<D, K, Vec<D>>(nl, x, k, lap_volume, std::span<const Vec<D>>(vm),
                                                std::span<const double>(mu));
       const auto repulsion = wall_repulsion(x);
@@ -323,8 +325,8 @@ struct Simulation<D>::Impl {
         }
       }
       halo.gather(us);
-      // Wall velocities of u* from the markers: the impermeability of the divergence.
-      marker_velocity(us, next);
+      // Wall velocities of u* from the markers, tangential part only (apply_marker_velocity).
+      marker_velocity(us, next, false);
       halo.gather_positions(xs);
     }
 

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <map>
 
+#include "../support/particle_state.hpp"
 #include "sisph/config/scene_loader.hpp"
 #include "sisph/core/mpi.hpp"
 #include "sisph/solver/simulation.hpp"
@@ -16,30 +17,10 @@ using namespace sisph;
 namespace {
 
 struct State {
-  std::map<std::int64_t, std::array<double, 5>> by_gid;  // x, y, u, v, p
+  test::ParticleState by_gid;  // x, y, u, v, p
 };
 
-/// Gathers every owned particle's state to rank 0 (test only: small N).
-State gather(MPI_Comm comm, const Particles<2>& p) {
-  std::vector<double> local;
-  for (std::size_t i = 0; i < p.n_owned; ++i) {
-    local.insert(local.end(), {static_cast<double>(p.gid[i]), p.x[i][0], p.x[i][1], p.v[i][0],
-                               p.v[i][1], p.p[i]});
-  }
-  int n = static_cast<int>(local.size());
-  const int size = comm_size(comm);
-  std::vector<int> counts(size), displs(size, 0);
-  MPI_Gather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm);
-  for (int r = 1; r < size; ++r) displs[r] = displs[r - 1] + counts[r - 1];
-  std::vector<double> all(comm_rank(comm) == 0 ? displs.back() + counts.back() : 0);
-  MPI_Gatherv(local.data(), n, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE, 0,
-              comm);
-  State s;
-  for (std::size_t k = 0; k + 5 < all.size() + 1; k += 6)
-    s.by_gid[static_cast<std::int64_t>(all[k])] = {all[k + 1], all[k + 2], all[k + 3], all[k + 4],
-                                                   all[k + 5]};
-  return s;
-}
+State gather(MPI_Comm comm, const Particles<2>& p) { return {test::gather_state(comm, p)}; }
 
 Scene scene_for_test(double end) {
   return load_scene(std::string(SISPH_SOURCE_DIR) + "/inputs/dambreak_2d.yaml",
