@@ -1,5 +1,5 @@
 # One folder of tests per module; each folder registers its tests with sisph_test().
-foreach(dir core neighbours sph boundary ppe domain io solver config validation)
+foreach(dir core neighbours sph boundary ppe domain io rigid solver config validation)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt AND TARGET sisph_${dir} OR
      (dir STREQUAL "validation" AND TARGET sisph_config AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt))
     add_subdirectory(${dir})

@@ -1,0 +1,1 @@
+sisph_module(rigid SOURCES shape.cpp body.cpp angle.cpp DEPENDS sisph::core)
