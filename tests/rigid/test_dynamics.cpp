@@ -97,6 +97,8 @@ TEST(RigidDynamics, IntermediateAxisSpinFlipsOthersStayStable) {
   const auto [lo0, hi0] = extremes(0);  // smallest moment: stays
   EXPECT_GT(lo0, 0.999 * spin);
   const auto [lo2, hi2] = extremes(2);  // largest moment: stays
+  std::cout << "spin 2 rad/s, dt = " << dt << ", 20 s: body omega about y in [" << lo1 << ", "
+            << hi1 << "], about x min " << lo0 << ", about z min " << lo2 << "\n";
   EXPECT_GT(lo2, 0.999 * spin);
   EXPECT_LT(std::max(hi0, hi2), 1.001 * spin);
 }
@@ -127,8 +129,10 @@ TEST(RigidDynamics, ConstrainedDegreesOfFreedomStayZero) {
   RigidBody<3> b(make_box_union<3>({{Vec<3>(0.0, 0.0, 0.0), Vec<3>(0.4, 0.1, 0.05)},
                                     {Vec<3>(0.3, 0.0, 0.15), Vec<3>(0.1, 0.1, 0.1)}}),
                  Density{500.0}, planar_xz());
+  // Start tilted about x, so that the world y axis is not a body axis.
   const Vec<3> X0(0.0, 0.25, 1.0);
-  b.set_pose(X0, Eigen::Quaterniond::Identity());
+  const Eigen::Quaterniond q0(Eigen::AngleAxisd(0.4, Vec<3>::UnitX()));
+  b.set_pose(X0, q0);
   b.set_velocity(Vec<3>(1.0, 2.0, -0.5), Vec<3>(0.3, 0.8, -0.4));
   EXPECT_EQ(b.state().velocity[1], 0.0);
   const double w0 = b.angular_velocity()[1];
@@ -147,7 +151,10 @@ TEST(RigidDynamics, ConstrainedDegreesOfFreedomStayZero) {
     EXPECT_EQ(b.state().position[1], X0[1]);
   }
   EXPECT_LT(maxoff, 1e-13);
-  EXPECT_NEAR((b.rotation() * Vec<3>::UnitY() - Vec<3>::UnitY()).norm(), 0.0, 1e-13);
+  // Only rotations about y were added: R R0^T leaves the y axis alone.
+  const Mat<3> added = b.rotation() * q0.toRotationMatrix().transpose();
+  EXPECT_NEAR((added * Vec<3>::UnitY() - Vec<3>::UnitY()).norm(), 0.0, 1e-13);
+  EXPECT_GT(std::abs(Iyy - b.inertia_body()(1, 1)), 1e-3 * Iyy);
   // About the fixed axis: I_yy domega/dt = tau_y, exactly.
   EXPECT_NEAR(b.angular_velocity()[1], w0 + 0.5 * 2.0 / Iyy, 1e-11);
   EXPECT_NEAR(b.inertia_world()(1, 1), Iyy, 1e-13 * Iyy);

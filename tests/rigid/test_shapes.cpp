@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <numbers>
 
 #include "sisph/core/error.hpp"
@@ -127,8 +128,11 @@ TEST(RigidShapes, ExactMassPropertiesAgreeWithFineLatticeSums) {
     const Shape<3> cyl = CylinderShape<3>{0.1, 0.3, 1};
     const auto exact = mass_properties<3>(cyl, Density{1.0});
     const auto sum = lattice_sum<3>(cyl, 1.0, 0.0025);
-    EXPECT_NEAR(sum.mass / exact.mass, 1.0, 5e-3);
-    EXPECT_NEAR((sum.inertia - exact.inertia).norm() / exact.inertia.norm(), 0.0, 1e-2);
+    std::cout << "cylinder, lattice d0 = R/40: mass ratio " << sum.mass / exact.mass
+              << ", relative inertia difference "
+              << (sum.inertia - exact.inertia).norm() / exact.inertia.norm() << "\n";
+    EXPECT_NEAR(sum.mass / exact.mass, 1.0, 2e-3);
+    EXPECT_NEAR((sum.inertia - exact.inertia).norm() / exact.inertia.norm(), 0.0, 2e-3);
   }
   {
     const Shape<2> disc = CylinderShape<2>{0.2, 0.0, 2};
