@@ -56,12 +56,8 @@ RigidBody<D>::RigidBody(const Shape<D>& shape, const MassProperties<D>& mp, cons
       dofs_(dofs) {
   if constexpr (D == 2) {
     inertia_inv_ = 1.0 / inertia_;
-    state_.orientation = 0.0;
-    state_.angular_momentum = 0.0;
   } else {
     inertia_inv_ = inertia_.inverse();
-    state_.orientation = Eigen::Quaterniond::Identity();
-    state_.angular_momentum = Vec<3>::Zero();
     if (free_rotations() == 2)
       throw InputError("rigid body: rotation may be free about zero, one or three axes, not two");
   }
@@ -72,6 +68,24 @@ int RigidBody<D>::free_rotations() const {
   int n = 0;
   for (bool r : dofs_.rotate) n += r ? 1 : 0;
   return n;
+}
+
+template <int D>
+void RigidBody<D>::set_state(const RigidState<D>& s) {
+  state_.position = s.position;
+  if constexpr (D == 2) {
+    state_.orientation = s.orientation;
+  } else {
+    state_.orientation = s.orientation.normalized();
+  }
+  for (int k = 0; k < D; ++k) state_.velocity[k] = dofs_.translate[k] ? s.velocity[k] : 0.0;
+  if constexpr (D == 2) {
+    state_.angular_momentum = dofs_.rotate[0] ? s.angular_momentum : 0.0;
+  } else {
+    // Kept bit for bit when the rotation is free, so that a restored body repeats its motion.
+    state_.angular_momentum = s.angular_momentum;
+    if (free_rotations() != 3) set_velocity(state_.velocity, angular_velocity());
+  }
 }
 
 template <int D>

@@ -95,6 +95,13 @@ SurfacePoint<D> cylinder_surface(const CylinderShape<D>& cyl, const Vec<D>& p) {
 }
 
 template <int D>
+bool union_inside(const BoxUnion<D>& u, const Vec<D>& p) {
+  for (const auto& part : u.parts)
+    if (((p - part.offset).cwiseAbs().array() <= part.half.array()).all()) return true;
+  return false;
+}
+
+template <int D>
 SurfacePoint<D> union_surface(const BoxUnion<D>& u, const Vec<D>& p) {
   SurfacePoint<D> s;
   double best = std::numeric_limits<double>::infinity();
@@ -108,7 +115,7 @@ SurfacePoint<D> union_surface(const BoxUnion<D>& u, const Vec<D>& p) {
       s.normal[f.axis] = f.sign;
     }
   }
-  if (inside<D>(Shape<D>(u), p)) {
+  if (union_inside<D>(u, p)) {
     s.distance = -best;
   } else {
     s.distance = best;
@@ -220,7 +227,30 @@ double volume(const Shape<D>& s) {
 }
 
 template <int D>
+void check_shape(const Shape<D>& s) {
+  std::visit(Overloaded{[](const BoxShape<D>& b) {
+                          for (int k = 0; k < D; ++k)
+                            if (!(b.half[k] > 0.0))
+                              throw InputError("rigid body: box half extents must be positive");
+                        },
+                        [](const CylinderShape<D>& c) {
+                          if (!(c.radius > 0.0))
+                            throw InputError("rigid body: cylinder radius must be positive");
+                          if (D == 3 && !(c.length > 0.0))
+                            throw InputError("rigid body: cylinder length must be positive");
+                          if (D == 3 && (c.axis < 0 || c.axis > 2))
+                            throw InputError("rigid body: cylinder axis must be 0, 1 or 2");
+                        },
+                        [](const BoxUnion<D>& u) {
+                          if (u.parts.empty() || u.faces.empty())
+                            throw InputError("rigid body: box union not built by make_box_union");
+                        }},
+             s);
+}
+
+template <int D>
 MassProperties<D> mass_properties(const Shape<D>& s, Density rho) {
+  check_shape<D>(s);
   if (!(rho.value > 0.0)) throw InputError("rigid body: density must be positive");
   MassProperties<D> mp;
   std::visit(Overloaded{[&](const BoxShape<D>& b) {
@@ -306,24 +336,20 @@ std::array<Vec<D>, 2> bounds(const Shape<D>& s) {
 
 template <int D>
 bool inside(const Shape<D>& s, const Vec<D>& p) {
-  return std::visit(
-      Overloaded{
-          [&](const BoxShape<D>& b) { return (p.cwiseAbs().array() <= b.half.array()).all(); },
-          [&](const CylinderShape<D>& c) {
-            if constexpr (D == 2) {
-              return p.norm() <= c.radius;
-            } else {
-              const double z = p[c.axis];
-              return std::abs(z) <= 0.5 * c.length &&
-                     (p - z * Vec<3>::Unit(c.axis)).norm() <= c.radius;
-            }
-          },
-          [&](const BoxUnion<D>& u) {
-            for (const auto& part : u.parts)
-              if (((p - part.offset).cwiseAbs().array() <= part.half.array()).all()) return true;
-            return false;
-          }},
-      s);
+  return std::visit(Overloaded{[&](const BoxShape<D>& b) {
+                                 return (p.cwiseAbs().array() <= b.half.array()).all();
+                               },
+                               [&](const CylinderShape<D>& c) {
+                                 if constexpr (D == 2) {
+                                   return p.norm() <= c.radius;
+                                 } else {
+                                   const double z = p[c.axis];
+                                   return std::abs(z) <= 0.5 * c.length &&
+                                          (p - z * Vec<3>::Unit(c.axis)).norm() <= c.radius;
+                                 }
+                               },
+                               [&](const BoxUnion<D>& u) { return union_inside<D>(u, p); }},
+                    s);
 }
 
 template <int D>
@@ -360,6 +386,7 @@ std::vector<Vec<D>> body_particles(const Shape<D>& s, double d0, int layers) {
 
 #define SISPH_RIGID_SHAPE(D)                                                   \
   template BoxUnion<D> make_box_union<D>(std::vector<BoxPart<D>>);             \
+  template void check_shape<D>(const Shape<D>&);                               \
   template double volume<D>(const Shape<D>&);                                  \
   template MassProperties<D> mass_properties<D>(const Shape<D>&, Density);     \
   template MassProperties<D> mass_properties<D>(const Shape<D>&, TotalMass);   \

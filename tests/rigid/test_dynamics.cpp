@@ -268,3 +268,30 @@ TEST(RigidDynamics, UnwrappedFlumeAngleIsContinuousOverSeveralTurns) {
   EXPECT_NEAR(wrap_angle(3 * pi), pi, 1e-15);
   EXPECT_NEAR(wrap_angle(-pi), pi, 1e-15);
 }
+
+TEST(RigidDynamics, SavedStateRestoresTheMotion) {
+  // A coupling sub-iteration restores the state and steps again: the result is identical.
+  RigidBody<3> b = l_body();
+  b.set_velocity(Vec<3>(0.1, 0.2, 0.3), Vec<3>(0.5, 1.2, -0.7));
+  const RigidState<3> saved = b.state();
+  b.step(Vec<3>(1, 2, 3), Vec<3>(0.3, -0.1, 0.2), 0.01);
+  const RigidState<3> first = b.state();
+  b.set_state(saved);
+  b.step(Vec<3>(1, 2, 3), Vec<3>(0.3, -0.1, 0.2), 0.01);
+  EXPECT_EQ(b.state().position, first.position);
+  EXPECT_EQ(b.state().velocity, first.velocity);
+  EXPECT_EQ(b.state().angular_momentum, first.angular_momentum);
+  EXPECT_EQ(b.state().orientation.coeffs(), first.orientation.coeffs());
+  EXPECT_NE(first.orientation.coeffs(), saved.orientation.coeffs());
+  // A default state is at rest at the origin with the identity orientation.
+  const RigidState<3> zero;
+  EXPECT_EQ(zero.orientation.coeffs(), Eigen::Quaterniond::Identity().coeffs());
+  EXPECT_EQ(zero.angular_momentum.norm(), 0.0);
+  // Restoring into a constrained body drops the constrained velocity components.
+  RigidBody<3> p = brick(planar_xz());
+  RigidState<3> s = saved;
+  p.set_state(s);
+  EXPECT_EQ(p.state().velocity[1], 0.0);
+  EXPECT_NEAR(p.angular_velocity()[0], 0.0, 1e-15);
+  EXPECT_NEAR(p.angular_velocity()[2], 0.0, 1e-15);
+}

@@ -293,3 +293,21 @@ TEST(RigidShapes, BodyParticlesFillLayersInsideTheSurface) {
   const auto all = body_particles<2>(g, 0.01, 0);
   EXPECT_EQ(all.size(), 1400u);
 }
+
+TEST(RigidShapes, InvalidShapesAreRejected) {
+  EXPECT_THROW(mass_properties<3>(Shape<3>(BoxShape<3>{Vec<3>(0.1, 0.0, 0.1)}), Density{1.0}),
+               InputError);
+  EXPECT_THROW(mass_properties<3>(Shape<3>(CylinderShape<3>{0.1, 0.2, 3}), Density{1.0}),
+               InputError);
+  EXPECT_THROW(mass_properties<3>(Shape<3>(CylinderShape<3>{0.1, 0.0, 2}), Density{1.0}),
+               InputError);
+  EXPECT_THROW(mass_properties<2>(Shape<2>(CylinderShape<2>{-0.1, 0.0, 2}), Density{1.0}),
+               InputError);
+  EXPECT_THROW(mass_properties<2>(Shape<2>(BoxUnion<2>{}), Density{1.0}), InputError);
+  EXPECT_THROW(mass_properties<2>(Shape<2>(BoxShape<2>{Vec<2>(0.1, 0.1)}), Density{0.0}),
+               InputError);
+  EXPECT_THROW(mass_properties<2>(Shape<2>(BoxShape<2>{Vec<2>(0.1, 0.1)}), TotalMass{-1.0}),
+               InputError);
+  // A 2D disc needs no length.
+  EXPECT_NO_THROW(mass_properties<2>(Shape<2>(CylinderShape<2>{0.1, 0.0, 2}), Density{1.0}));
+}

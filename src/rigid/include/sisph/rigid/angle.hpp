@@ -14,7 +14,9 @@ namespace sisph::rigid {
 double wrap_angle(double a);
 
 /// Right-handed angle in (-pi, pi] about the unit `axis` from `reference` to R * reference, both
-/// projected on the plane normal to the axis (reference must not be parallel to the axis).
+/// projected on the plane normal to the axis (reference must not be parallel to the axis). It is
+/// undefined (returns 0) when R * reference is parallel to the axis, e.g. a 3D body whose x axis
+/// has turned to point across the flume.
 double angle_about(const Mat<3>& R, const Vec<3>& axis, const Vec<3>& reference);
 
 /// The flume angle of an orientation, wrapped to (-pi, pi].

@@ -28,6 +28,23 @@ using AngularVec = std::conditional_t<D == 2, double, Vec<3>>;
 template <int D>
 using Orientation = std::conditional_t<D == 2, double, Eigen::Quaterniond>;
 
+template <int D>
+Orientation<D> identity_orientation() {
+  if constexpr (D == 2) {
+    return 0.0;
+  } else {
+    return Eigen::Quaterniond::Identity();
+  }
+}
+template <int D>
+AngularVec<D> zero_angular() {
+  if constexpr (D == 2) {
+    return 0.0;
+  } else {
+    return Vec<3>::Zero();
+  }
+}
+
 /// Degrees of freedom along / about the world axes: true = free. In 3D the rotation mask must have
 /// zero, one or three free axes (a rotation constrained to two axes is not defined here).
 template <int D>
@@ -49,11 +66,11 @@ inline Dofs<3> planar_xz() { return Dofs<3>{{true, false, true}, {false, true, f
 
 template <int D>
 struct RigidState {
-  Vec<D> position = Vec<D>::Zero();  ///< centre of mass, world frame
-  Orientation<D> orientation{};      ///< body to world
-  Vec<D> velocity = Vec<D>::Zero();  ///< centre of mass, world frame
+  Vec<D> position = Vec<D>::Zero();                        ///< centre of mass, world frame
+  Orientation<D> orientation = identity_orientation<D>();  ///< body to world
+  Vec<D> velocity = Vec<D>::Zero();                        ///< centre of mass, world frame
   /// Angular momentum about the centre of mass: body frame in 3D, about +z in 2D.
-  AngularVec<D> angular_momentum{};
+  AngularVec<D> angular_momentum = zero_angular<D>();
 };
 
 template <int D>
@@ -71,6 +88,10 @@ class RigidBody {
   [[nodiscard]] const Dofs<D>& dofs() const { return dofs_; }
   [[nodiscard]] const RigidState<D>& state() const { return state_; }
 
+  /// Restores a saved state (a coupling sub-iteration, a checkpoint): the quaternion is
+  /// normalised and the velocities are restricted to the free degrees of freedom; an
+  /// unconstrained state comes back bit for bit, so the restored body repeats its motion.
+  void set_state(const RigidState<D>& s);
   /// Sets position and orientation (3D: normalised). Constrained components are not checked:
   /// the constraints act on the motion from here on.
   void set_pose(const Vec<D>& position, const Orientation<D>& orientation);

@@ -3,6 +3,7 @@
 /// point-inside tests, nearest surface points and the body's particles. All coordinates are in the
 /// body frame; docs/rigid-bodies.md has the formulas.
 #include <array>
+#include <type_traits>
 #include <variant>
 #include <vector>
 
@@ -62,13 +63,22 @@ using Shape = std::variant<BoxShape<D>, CylinderShape<D>, BoxUnion<D>>;
 template <int D>
 using Inertia = std::conditional_t<D == 2, double, Mat<3>>;
 
+template <int D>
+Inertia<D> zero_inertia() {
+  if constexpr (D == 2) {
+    return 0.0;
+  } else {
+    return Mat<3>::Zero();
+  }
+}
+
 /// Mass, centre of mass (body frame) and inertia tensor about the centre of mass (body frame).
 /// In 2D mass and inertia are per unit depth.
 template <int D>
 struct MassProperties {
   double mass = 0.0;
   Vec<D> com = Vec<D>::Zero();
-  Inertia<D> inertia{};
+  Inertia<D> inertia = zero_inertia<D>();
 };
 
 /// Uniform density, or a total mass (density = mass / volume).
@@ -82,6 +92,11 @@ struct TotalMass {
 /// Volume (area per unit depth in 2D).
 template <int D>
 double volume(const Shape<D>& s);
+
+/// Throws InputError unless every extent is positive and a 3D cylinder's axis is 0, 1 or 2 (the
+/// mass properties and the body constructor check this).
+template <int D>
+void check_shape(const Shape<D>& s);
 
 template <int D>
 MassProperties<D> mass_properties(const Shape<D>& s, Density rho);
