@@ -325,8 +325,8 @@ struct Simulation<D>::Impl {
         }
       }
       halo.gather(us);
-      // Wall velocities of u* from the markers, tangential part only (apply_marker_velocity).
-      marker_velocity(us, next, false);
+      // Wall velocities of u* from the markers: the impermeability of the divergence.
+      marker_velocity(us, next, true);
       halo.gather_positions(xs);
     }
 
