@@ -1,0 +1,124 @@
+// Exact wall geometry and virtual markers (boundary/wall_geometry.hpp, virtual_markers.hpp):
+// solids, nearest surface points and normals of boxes, tanks and cylinders; a marker behind a
+// tank corner is the point reflection through the corner; a box face whose mirror falls in
+// another wall is skipped; linear (MLS) marker weights reproduce a linear field exactly on a
+// truncated stencil; the slip-ratio velocity of a wall particle.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sisph/boundary/virtual_markers.hpp"
+#include "sisph/boundary/wall_geometry.hpp"
+#include "sisph/sph/kernel.hpp"
+
+using namespace sisph;
+
+namespace {
+
+WallShape<2> box(Vec<2> lo, Vec<2> hi) {
+  WallShape<2> s;
+  s.type = WallShape<2>::Type::Box;
+  s.lo = lo;
+  s.hi = hi;
+  return s;
+}
+
+WallShape<2> tank(Vec<2> lo, Vec<2> hi, double thickness) {
+  WallShape<2> s;
+  s.type = WallShape<2>::Type::Tank;
+  s.lo = lo;
+  s.hi = hi;
+  s.thickness = thickness;
+  return s;
+}
+
+}  // namespace
+
+TEST(WallGeometry, SolidsOfBoxTankAndCylinder) {
+  const auto b = box({0, 0}, {1, 1});
+  EXPECT_TRUE(b.inside_solid({0.5, 0.5}));
+  EXPECT_FALSE(b.inside_solid({1.5, 0.5}));
+  const auto t = tank({0, 0}, {1, 1}, 0.1);
+  EXPECT_FALSE(t.inside_solid({0.5, 0.5}));   // the fluid side
+  EXPECT_TRUE(t.inside_solid({-0.05, 0.5}));  // the left wall
+  EXPECT_TRUE(t.inside_solid({0.5, -0.05}));  // the floor
+  EXPECT_FALSE(t.inside_solid({0.5, 1.5}));   // above the open top
+  EXPECT_FALSE(t.inside_solid({-0.5, 0.5}));  // outside the shell
+  WallShape<3> c;
+  c.type = WallShape<3>::Type::Cylinder;
+  c.centre = Vec<3>(1, 1, 0);
+  c.axis = Vec<3>::UnitZ();
+  c.radius = 0.5;
+  EXPECT_TRUE(c.inside_solid(Vec<3>(1.2, 1.2, 7.0)));
+  EXPECT_FALSE(c.inside_solid(Vec<3>(1.5, 1.5, 0.0)));
+  const auto cs = c.surface_candidates(Vec<3>(1.3, 1.0, 2.0));
+  ASSERT_EQ(cs.size(), 1U);
+  EXPECT_NEAR((cs[0].point - Vec<3>(1.5, 1.0, 2.0)).norm(), 0.0, 1e-15);
+  EXPECT_NEAR((cs[0].normal - Vec<3>::UnitX()).norm(), 0.0, 1e-15);
+}
+
+TEST(WallGeometry, TankCornerMarkerIsThePointReflection) {
+  WallSet<2> set;
+  set.shapes.push_back(tank({0, 0}, {1, 1}, 0.1));
+  const Vec<2> w(-0.03, -0.02);  // behind the bottom-left corner
+  const auto c = set.surface_candidates(0, w, 1e-12);
+  ASSERT_EQ(c.size(), 1U);
+  const Vec<2> m = 2.0 * c[0].point - w;
+  EXPECT_NEAR((m - Vec<2>(0.03, 0.02)).norm(), 0.0, 1e-15);
+  EXPECT_EQ(set.solid_at(m), -1);
+  // Behind the floor, away from corners: the mirror across the floor, normal up.
+  const auto f = set.surface_candidates(0, Vec<2>(0.5, -0.015), 1e-12);
+  EXPECT_NEAR((f[0].normal - Vec<2>(0, 1)).norm(), 0.0, 1e-15);
+}
+
+TEST(WallGeometry, GateOnAFloorMirrorsIntoTheWater) {
+  WallSet<2> set;
+  set.shapes.push_back(tank({0, 0}, {4, 3}, 0.06));
+  set.shapes.push_back(box({1.0, 0.0}, {1.06, 2.2}));  // a gate standing on the floor
+  // A gate particle in its lower-left corner: the bottom face is as near as the left one, but its
+  // mirror lies inside the floor, so the left face (towards the water) is taken.
+  const Vec<2> w(1.01, 0.01);
+  const auto c = set.surface_candidates(1, w, 1e-12);
+  ASSERT_FALSE(c.empty());
+  const Vec<2> m = 2.0 * c[0].point - w;
+  EXPECT_NEAR((c[0].normal - Vec<2>(-1, 0)).norm(), 0.0, 1e-15);
+  EXPECT_EQ(set.solid_at(m), -1);
+}
+
+TEST(VirtualMarkers, LinearWeightsAndSlipVelocity) {
+  // Fluid on a lattice above a floor (y > 0), a row of wall particles below it.
+  const double d0 = 0.01;
+  const auto kernel = make_kernel<2>(KernelType::WendlandC2, 1.3 * d0);
+  const auto& k = std::get<WendlandC2<2>>(kernel);
+  std::vector<Vec<2>> x;
+  std::vector<Kind> kind;
+  std::vector<std::int32_t> tag;
+  x.emplace_back(0.2, -0.5 * d0);  // the wall particle, owned: index 0
+  kind.push_back(Kind::Wall);
+  tag.push_back(0);
+  for (int i = 0; i < 40; ++i)
+    for (int j = 0; j < 10; ++j) {
+      x.emplace_back((i + 0.5) * d0, (j + 0.5) * d0);
+      kind.push_back(Kind::Fluid);
+      tag.push_back(-1);
+    }
+  WallSet<2> set;
+  set.shapes.push_back(tank({0, 0}, {0.4, 1}, 3 * d0));
+  const auto st = build_marker_stencil<2>(x, kind, tag, 1, set, k, std::pow(d0, 2), k.support(),
+                                          MarkerInterpolation::Linear);
+  ASSERT_EQ(st.active[0], 1);
+  EXPECT_NEAR((st.marker[0] - Vec<2>(0.2, 0.5 * d0)).norm(), 0.0, 1e-15);
+  // A linear field is reproduced at the marker although its stencil is cut by the floor.
+  std::vector<double> f(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) f[i] = 3.0 + 2.0 * x[i][0] - 5.0 * x[i][1];
+  EXPECT_NEAR(st.interpolate(0, std::span<const double>(f)), 3.0 + 0.4 - 5.0 * 0.5 * d0, 1e-12);
+  // Uniform stream (1, 0.2): no slip mirrors it, free slip keeps the tangential part, 0.65 blends;
+  // the normal part is always mirrored.
+  for (double s : {0.0, 0.65, 1.0}) {
+    std::vector<Vec<2>> u(x.size(), Vec<2>(1.0, 0.2));
+    const std::vector<WallState<2>> state{{Vec<2>::Zero(), Vec<2>::Zero(), s}};
+    apply_marker_velocity<2>(st, kind, tag, state, std::span<Vec<2>>(u));
+    EXPECT_NEAR(u[0][0], 2 * s - 1, 1e-12) << "slip " << s;
+    EXPECT_NEAR(u[0][1], -0.2, 1e-12) << "slip " << s;
+  }
+}
