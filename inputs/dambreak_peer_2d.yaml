@@ -1,0 +1,36 @@
+# The peer comparison of issue 5 / docs/performance.md: inputs/dambreak_2d.yaml (column 1 m x 2 m
+# in a 4 m tank, the geometry of DualSPHysics' CaseDambreakVal2D) at the peers' spacing 0.01 m,
+# to t = 0.3 s (before the impact on the far wall).
+name: dambreak_peer_2d
+dimension: 2
+domain:
+  min: [-0.2, -0.2]
+  max: [4.2, 6.0]   # tall enough for the run-up on the far wall
+fluid:
+  density: 1000
+  viscosity: 1.0e-6
+  gravity: [0, -9.81]
+particles:
+  spacing: 0.01
+  h_factor: 1.3
+time:
+  end: 0.3
+  cfl: 0.25
+  dt_max: 2.0e-3
+pressure:
+  alpha: 0.01
+  rtol: 1.0e-8
+shifting:
+  enabled: true   # keeps the particle distribution regular through the impact on the far wall
+output:
+  interval: 0.1
+geometry:
+  fluid:
+    - {min: [0, 0], max: [1, 2]}
+  walls:
+    - {type: tank, min: [0, 0], max: [4, 5.8], layers: 3}
+probes:
+  - {name: front, type: front, origin: 0.0}
+  - {name: column_height, type: height, x: 0.02}
+  - {name: p_right_wall, type: pressure, at: [3.98, 0.1]}
+  - {name: p_base, type: pressure, at: [0.1, 0.1]}
