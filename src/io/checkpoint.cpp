@@ -24,9 +24,7 @@ constexpr int kVersion = 1;
 
 using Id = io_detail::Handle;
 
-void check(herr_t s, const std::string& what) {
-  if (s < 0) throw std::runtime_error(what);
-}
+using io_detail::check;
 
 /// The HDF5 type of an arithmetic element type.
 template <class T>
@@ -88,13 +86,7 @@ void write_rows(hid_t file, const std::string& name, hid_t type, const void* buf
   Id dset(H5Dcreate2(file, name.c_str(), type, space.get(), lcpl.get(), H5P_DEFAULT, H5P_DEFAULT),
           H5Dclose, "cannot create " + what);
   if (nglobal == 0) return;  // no storage to write to (the same on every rank)
-  if (nlocal > 0)
-    check(H5Sselect_hyperslab(space.get(), H5S_SELECT_SET, start.data(), nullptr, count.data(),
-                              nullptr),
-          what);
-  else
-    check(H5Sselect_none(space.get()), what);
-  Id mem(H5Screate_simple(rank, count.data(), nullptr), H5Sclose, what);
+  const Id mem = io_detail::select_rows(space.get(), rank, start, count, what);
   static const double dummy = 0.0;
   check(H5Dwrite(dset.get(), type, mem.get(), space.get(), dxpl, buf != nullptr ? buf : &dummy),
         "cannot write " + what);
@@ -123,13 +115,7 @@ void read_rows(hid_t file, const std::filesystem::path& path, const std::string&
   if (dims[0] == 0) return;
   const std::array<hsize_t, 2> start{static_cast<hsize_t>(offset), 0};
   const std::array<hsize_t, 2> count{static_cast<hsize_t>(nlocal), static_cast<hsize_t>(ncomp)};
-  if (nlocal > 0)
-    check(H5Sselect_hyperslab(space.get(), H5S_SELECT_SET, start.data(), nullptr, count.data(),
-                              nullptr),
-          where);
-  else
-    check(H5Sselect_none(space.get()), where);
-  Id mem(H5Screate_simple(rank, count.data(), nullptr), H5Sclose, where);
+  const Id mem = io_detail::select_rows(space.get(), rank, start, count, where);
   double dummy = 0.0;
   check(H5Dread(dset.get(), type, mem.get(), space.get(), dxpl, buf != nullptr ? buf : &dummy),
         "cannot read " + where);

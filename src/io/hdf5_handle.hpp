@@ -1,7 +1,9 @@
 #pragma once
-// Private to the io module: RAII ownership of an HDF5 identifier.
+// Private to the io module: RAII ownership of an HDF5 identifier, and the steps every
+// per-particle dataset read or write shares.
 #include <hdf5.h>
 
+#include <array>
 #include <stdexcept>
 #include <string>
 
@@ -31,5 +33,24 @@ class Handle {
   hid_t id_;
   Closer closer_;
 };
+
+inline void check(herr_t status, const std::string& what) {
+  if (status < 0) throw std::runtime_error(what);
+}
+
+/// Selects this rank's rows [start, start + count) of a dataset's file space (nothing when it has
+/// no rows, so that it still takes part in the collective call) and returns the matching memory
+/// space. `rank` is 1 for scalar fields, 2 for fields with components.
+inline Handle select_rows(hid_t filespace, int rank, const std::array<hsize_t, 2>& start,
+                          const std::array<hsize_t, 2>& count, const std::string& what) {
+  if (count[0] > 0)
+    check(H5Sselect_hyperslab(filespace, H5S_SELECT_SET, start.data(), nullptr, count.data(),
+                              nullptr),
+          "H5Sselect_hyperslab failed for " + what);
+  else
+    check(H5Sselect_none(filespace), "H5Sselect_none failed for " + what);
+  return Handle(H5Screate_simple(rank, count.data(), nullptr), H5Sclose,
+                "H5Screate_simple (memory) failed for " + what);
+}
 
 }  // namespace sisph::io_detail

@@ -21,14 +21,11 @@ namespace sisph {
 
 namespace {
 
+using io_detail::check;
 using io_detail::Handle;
 
 /// Element type of a field as stored in the file (and in the XDMF NumberType/Precision).
 enum class ElemType { Float64, Int32, Int64 };
-
-void check(herr_t status, const std::string& what) {
-  if (status < 0) throw std::runtime_error(what);
-}
 
 /// Shortest decimal text that reads back as the same double, independent of the C locale (a
 /// locale with a decimal comma would otherwise break the XML numbers).
@@ -127,15 +124,7 @@ void write_dataset(hid_t file, const std::filesystem::path& path, const std::str
   // A dataset without elements has no storage allocated, and HDF5 fails a write to it even with
   // an empty selection; nglobal is the same on every rank, so all skip the collective call.
   if (nglobal == 0) return;
-  if (nlocal > 0) {
-    check(H5Sselect_hyperslab(filespace.get(), H5S_SELECT_SET, start.data(), nullptr, count.data(),
-                              nullptr),
-          "H5Sselect_hyperslab failed for " + where);
-  } else {
-    check(H5Sselect_none(filespace.get()), "H5Sselect_none failed for " + where);
-  }
-  Handle memspace(H5Screate_simple(rank, count.data(), nullptr), H5Sclose,
-                  "H5Screate_simple (memory) failed for " + where);
+  const Handle memspace = io_detail::select_rows(filespace.get(), rank, start, count, where);
   // HDF5 rejects a null buffer even for an empty selection in some versions; an empty span may
   // carry one, so point at a dummy instead (nothing is read from it).
   static const double dummy = 0.0;
