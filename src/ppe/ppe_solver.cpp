@@ -230,8 +230,8 @@ SolveStats PpeSolver::solve(const LinearSystem& sys, std::span<double> xsol) {
   check(VecRestoreArrayRead(m.x, &ra), "VecRestoreArrayRead");
   // GMRES and BiCGStab report a breakdown when the residual vanishes exactly (a zero right-hand
   // side): that is convergence.
-  PetscReal bnorm = 0;
-  check(VecNorm(m.b, NORM_2, &bnorm), "VecNorm");
+  PetscReal bnorm = 0;  // only needed when KSP failed (the reason is the same on every rank)
+  if (reason < 0) check(VecNorm(m.b, NORM_2, &bnorm), "VecNorm");
   if (reason == KSP_DIVERGED_BREAKDOWN && rn <= std::max(m.params.rtol * bnorm, m.params.atol))
     st.reason = static_cast<int>(KSP_CONVERGED_ATOL);
   else if (reason < 0)

@@ -225,20 +225,23 @@ struct Simulation<D>::Impl {
   }
 
   /// Field u with the owned wall entries from their markers, then refreshed on the ghosts.
-  void marker_velocity(std::vector<Vec<D>>& u, std::span<const WallState<D>> state,
-                       bool mirror_normal) {
+  void marker_velocity(std::vector<Vec<D>>& u, std::span<const WallState<D>> state) {
     apply_marker_velocity<D>(markers, std::span<const Kind>(P.kind),
-                             std::span<const std::int32_t>(P.tag), state, std::span<Vec<D>>(u),
-                             mirror_normal);
+                             std::span<const std::int32_t>(P.tag), state, std::span<Vec<D>>(u));
     halo.gather(u);
+  }
+
+  /// Largest fluid speed over all ranks.
+  [[nodiscard]] double max_fluid_speed() const {
+    double vmax = 0.0;
+    for (std::size_t i = 0; i < P.n_owned; ++i)
+      if (P.kind[i] == Kind::Fluid) vmax = std::max(vmax, P.v[i].norm());
+    return all_max(comm, vmax);
   }
 
   double choose_dt() {
     if (scene.time.dt > 0.0) return fixed_dt_with_cfl_report();
-    double vmax = 0.0;
-    for (std::size_t i = 0; i < P.n_owned; ++i)
-      if (P.kind[i] == Kind::Fluid) vmax = std::max(vmax, P.v[i].norm());
-    vmax = all_max(comm, vmax);
+    const double vmax = max_fluid_speed();
     const auto& tp = scene.time;
     double step = tp.dt_max;
     if (vmax > 0.0) step = std::min(step, tp.cfl * h / vmax);
@@ -258,10 +261,7 @@ struct Simulation<D>::Impl {
   /// step is counted (summary.json) and the first one is reported.
   double fixed_dt_with_cfl_report() {
     const double fixed = scene.time.dt;
-    double vmax = 0.0;
-    for (std::size_t i = 0; i < P.n_owned; ++i)
-      if (P.kind[i] == Kind::Fluid) vmax = std::max(vmax, P.v[i].norm());
-    vmax = all_max(comm, vmax);
+    const double vmax = max_fluid_speed();
     if (vmax > 0.0) {
       const double limit = scene.time.cfl * h / vmax;
       if (fixed > limit) {
@@ -310,7 +310,7 @@ struct Simulation<D>::Impl {
       }
       // Wall velocities from the markers: the no-slip / slip condition of the viscous term.
       std::vector<Vec<D>> vm(P.v);
-      marker_velocity(vm, now, true);
+      marker_velocity(vm, now);
       const auto lap = laplacian<D, K, Vec<D>>(nl, x, k, lap_volume, std::span<const Vec<D>>(vm),
                                                std::span<const double>(mu));
       const auto repulsion = wall_repulsion(x);
@@ -326,7 +326,7 @@ struct Simulation<D>::Impl {
       }
       halo.gather(us);
       // Wall velocities of u* from the markers: the impermeability of the divergence.
-      marker_velocity(us, next, true);
+      marker_velocity(us, next);
       halo.gather_positions(xs);
     }
 
@@ -464,7 +464,8 @@ struct Simulation<D>::Impl {
   void count_boundary_violations(double tt) {
     const WallSet<D> w = walls_at(tt);
     const Box<D>& box = domain.box();
-    std::array<long, 2> c{0, 0};
+    // Fluid in walls, fluid outside the domain, markers inside another wall: one reduction.
+    std::array<long, 3> c{0, 0, static_cast<long>(markers.markers_in_solid)}, g{0, 0, 0};
     for (std::size_t i = 0; i < P.n_owned; ++i) {
       if (P.kind[i] != Kind::Fluid) continue;
       if (w.solid_at(P.x[i]) >= 0) ++c[0];
@@ -475,15 +476,14 @@ struct Simulation<D>::Impl {
           break;
         }
     }
-    const long in_walls = all_sum(comm, c[0]), outside = all_sum(comm, c[1]);
+    MPI_Allreduce(c.data(), g.data(), 3, MPI_LONG, MPI_SUM, comm);
+    const long in_walls = g[0], outside = g[1];
     boundary_counts.fluid_in_walls_max = std::max(boundary_counts.fluid_in_walls_max, in_walls);
     boundary_counts.fluid_outside_domain_max =
         std::max(boundary_counts.fluid_outside_domain_max, outside);
     if (in_walls > 0) ++boundary_counts.steps_with_fluid_in_walls;
     boundary_counts.last_fluid_in_walls = in_walls;
-    boundary_counts.markers_in_solid_max =
-        std::max(boundary_counts.markers_in_solid_max,
-                 all_sum(comm, static_cast<long>(markers.markers_in_solid)));
+    boundary_counts.markers_in_solid_max = std::max(boundary_counts.markers_in_solid_max, g[2]);
   }
 
   /// Where the run is, for messages: the step being taken and its start time.
@@ -608,14 +608,18 @@ struct Simulation<D>::Impl {
     last_output_step = nstep;
   }
 
+  /// Header of probes.csv: time, then the probes in scene order.
+  [[nodiscard]] std::vector<std::string> probe_columns() const {
+    std::vector<std::string> cols{"time"};
+    for (const auto& pr : scene.probes) cols.push_back(pr.name);
+    return cols;
+  }
+
   void record_probes() {
     const auto vals = probe_values();
     if (options.out_dir.empty() || rank != 0) return;
-    if (!probes_csv.is_open()) {
-      std::vector<std::string> cols{"time"};
-      for (const auto& pr : scene.probes) cols.push_back(pr.name);
-      probes_csv = CsvWriter(options.out_dir / "probes.csv", cols);
-    }
+    if (!probes_csv.is_open())
+      probes_csv = CsvWriter(options.out_dir / "probes.csv", probe_columns());
     std::vector<double> row{t};
     row.insert(row.end(), vals.begin(), vals.end());
     probes_csv.row(row);
@@ -797,11 +801,8 @@ struct Simulation<D>::Impl {
       if (continues != 0) writer->resume(outputs);
     }
     std::error_code ec;
-    if (rank == 0 && std::filesystem::exists(options.out_dir / "probes.csv", ec)) {
-      std::vector<std::string> cols{"time"};
-      for (const auto& pr : scene.probes) cols.push_back(pr.name);
-      probes_csv = CsvWriter::resume(options.out_dir / "probes.csv", cols, t);
-    }
+    if (rank == 0 && std::filesystem::exists(options.out_dir / "probes.csv", ec))
+      probes_csv = CsvWriter::resume(options.out_dir / "probes.csv", probe_columns(), t);
   }
 };
 

@@ -8,6 +8,7 @@
 // - the fluid is at rest (speed RMS < 0.5 %, max < 3 % of sqrt(g H)).
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 
 #include "sisph/config/scene_loader.hpp"
@@ -35,7 +36,7 @@ void run_hydrostatic(const std::string& file, double t_end) {
   const double d0 = scene.particles.spacing;
   const double x_lo = scene.walls[0].min[0], x_hi = scene.walls[0].max[0];
   // Wall particles of the first layer: p_w - rho g (H_p - z_w), summed over samples.
-  std::vector<double> wall_dev;
+  std::array<double, 2> wall_dev{0.0, 0.0};  // bottom, side
   double hp_sum = 0.0;
   while (sim.time() < t_end - 1e-9) {
     sim.step();
@@ -69,7 +70,6 @@ void run_hydrostatic(const std::string& file, double t_end) {
         n_side += 1;
       }
     }
-    wall_dev.resize(2, 0.0);
     wall_dev[0] += all_sum(MPI_COMM_WORLD, dev_bottom) / all_sum(MPI_COMM_WORLD, n_bottom);
     wall_dev[1] += all_sum(MPI_COMM_WORLD, dev_side) / all_sum(MPI_COMM_WORLD, n_side);
   }

@@ -165,15 +165,11 @@ struct WallState {
 };
 
 /// Velocity field with the wall entries of the owned particles replaced by their marker values:
-/// u_w = V_w + R (u_m - V_w) (V_w alone where the wall has no fluid at its marker). With
-/// `mirror_normal` false the normal component relative to the wall is 0 instead of mirrored: for
-/// the divergence of u* in the PPE, where the wall's pressure rows already hold the normal
-/// momentum balance (mirroring it too would count the wall's impermeability twice: the first
-/// projection from rest then doubles the hydrostatic pressure at the bottom).
+/// u_w = V_w + R (u_m - V_w) (V_w alone where the wall has no fluid at its marker).
 template <int D>
 void apply_marker_velocity(const MarkerStencil<D>& st, std::span<const Kind> kind,
                            std::span<const std::int32_t> tag, std::span<const WallState<D>> state,
-                           std::span<Vec<D>> u, bool mirror_normal = true) {
+                           std::span<Vec<D>> u) {
   const auto uc = std::span<const Vec<D>>(u.data(), u.size());
   std::vector<Vec<D>> out(st.n_rows());
   for (std::size_t i = 0; i < st.n_rows(); ++i) {
@@ -187,8 +183,7 @@ void apply_marker_velocity(const MarkerStencil<D>& st, std::span<const Kind> kin
     const Vec<D>& n = st.normal[i];
     const double un = n.dot(rel);
     const Vec<D> tangential = rel - un * n;
-    out[i] = ws.velocity + (2.0 * ws.slip - 1.0) * tangential;
-    if (mirror_normal) out[i] -= un * n;
+    out[i] = ws.velocity - un * n + (2.0 * ws.slip - 1.0) * tangential;
   }
   for (std::size_t i = 0; i < st.n_rows(); ++i)
     if (kind[i] != Kind::Fluid) u[i] = out[i];

@@ -1,5 +1,5 @@
 #pragma once
-/// The PPE rows of wall particles, whichever wall treatment made them: for each owned particle w
+/// The PPE rows of wall particles (made by boundary/wall_pressure.hpp): for each owned particle w
 /// that is a wall unknown (scale_w > 0),
 ///   scale_w (p_w - sum_j a_wj p_j) = scale_w rhs_w
 /// over fluid particles j (CSR over the owned particles; the a_wj sum to 1).

@@ -4,8 +4,9 @@
 ///     sum_j c_ij (p_i - p_j) = -b_i,   c_ij = -2 V rij . grad_i W_ij / (r_ij^2 + eta^2),
 ///     b_i = rho0 / dt div u*_i + alpha rho0 (1 - n*_i / n0) / dt^2   (the caller's source)
 ///   (free-surface neighbours have p_j = 0; every neighbour, fluid or wall, enters c_ij);
-///   wall w that is an unknown: its row of boundary/wall_rows.hpp (virtual marker or
-///   extrapolation), scaled by V/h^2 so its coefficients are of the size of the fluid rows';
+///   wall w that is an unknown: its row of boundary/wall_rows.hpp (the extrapolation of
+///   boundary/wall_pressure.hpp), scaled by V/h^2 so its coefficients are of the size of the fluid
+///   rows';
 ///   everything else (free-surface fluid, walls out of reach of fluid) is not an unknown (p = 0).
 /// `row` is the global row of every particle (owned and ghost), -1 where not an unknown.
 #include <span>
