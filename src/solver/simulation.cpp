@@ -333,7 +333,6 @@ struct Simulation<D>::Impl {
     // Pressure Poisson equation at the intermediate positions x* = x + dt u*.
     const auto xsp = std::span<const Vec<D>>(xs);
     const auto nd = number_density<D>(nl, xsp, k);
-    const auto divr = position_divergence<D>(nl, xsp, k, volume);
     std::vector<Mat<D>> corr;
     if (scene.pressure.gradient_correction) corr = gradient_correction<D>(nl, xsp, k, volume);
     const double gvol = corr.empty() ? grad_volume : volume;
@@ -343,9 +342,18 @@ struct Simulation<D>::Impl {
     const double divr_min = scene.pressure.free_surface_divergence > 0.0
                                 ? scene.pressure.free_surface_divergence
                                 : (D == 2 ? 1.5 : 2.4);
-    surface.assign(n, 0);
-    for (std::size_t i = 0; i < n; ++i)
-      if (P.kind[i] == Kind::Fluid && nd[i] < beta * n0 && divr[i] < divr_min) surface[i] = 1;
+    {
+      // Wall particles out of the water (dry markers) do not stand in for fluid in the test.
+      std::vector<std::uint8_t> fluid(n), dry(nall, 0);
+      for (std::size_t i = 0; i < n; ++i) {
+        fluid[i] = P.kind[i] == Kind::Fluid ? 1 : 0;
+        dry[i] = markers.dry[i];
+      }
+      halo.gather(dry);
+      surface = sisph::free_surface<D>(nl, xsp, k, volume, n0, beta, divr_min,
+                                       std::span<const std::uint8_t>(fluid),
+                                       std::span<const std::uint8_t>(dry));
+    }
 
     const bool no_tension = scene.pressure.no_tension;
     const auto kinds = std::span<const Kind>(P.kind);

@@ -1,1 +1,2 @@
-sisph_test(NAME test_boundary SOURCES test_wall_geometry.cpp LIBS sisph::boundary LABELS unit)
+sisph_test(NAME test_boundary SOURCES test_wall_geometry.cpp test_free_surface.cpp LIBS sisph::boundary
+           LABELS unit)

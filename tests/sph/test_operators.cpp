@@ -84,8 +84,53 @@ void check_linear_and_quadratic(double jitter, double tol_grad, double tol_lap) 
   }
 }
 
+/// A slab of fluid (lattice, 16 wide along each horizontal axis, 8 deep) with a flat free surface:
+/// the corrected gradient of a linear field is exact on the surface layer too (its support is cut
+/// in half), in 2D and in 3D alike.
+template <int D>
+void check_corrected_gradient_on_free_surface() {
+  const double d0 = 0.1;
+  const WendlandC2<D> k(1.3 * d0);
+  const int n = 16, depth = 8;
+  std::vector<Vec<D>> x;
+  std::vector<std::size_t> top;
+  std::array<int, 3> c{0, 0, 0};
+  std::array<int, 3> hi{n, D == 3 ? n : depth, D == 3 ? depth : 1};
+  for (c[0] = 0; c[0] < hi[0]; ++c[0])
+    for (c[1] = 0; c[1] < hi[1]; ++c[1])
+      for (c[2] = 0; c[2] < hi[2]; ++c[2]) {
+        Vec<D> p;
+        bool centre = true;
+        for (int a = 0; a < D; ++a) {
+          p[a] = (c[a] + 0.5) * d0;
+          if (a < D - 1) centre = centre && c[a] >= 4 && c[a] < n - 4;
+        }
+        if (centre && c[D - 1] == depth - 1) top.push_back(x.size());
+        x.push_back(p);
+      }
+  const auto nl = build_neighbour_list<D>(std::span<const Vec<D>>(x), x.size(), k.support());
+  const auto xs = std::span<const Vec<D>>(x);
+  Vec<D> a;
+  for (int i = 0; i < D; ++i) a[i] = 1.0 + i;
+  std::vector<double> lin(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) lin[i] = 3.0 + a.dot(x[i]);
+  const double V = std::pow(d0, D);
+  const auto L = gradient_correction<D>(nl, xs, k, V);
+  const auto g =
+      gradient<D>(nl, xs, k, V, std::span<const double>(lin), std::span<const Mat<D>>(L));
+  ASSERT_FALSE(top.empty());
+  for (std::size_t i : top)
+    EXPECT_LT((g[i] - a).norm(), 1e-10 * a.norm()) << "surface particle at " << x[i].transpose();
+}
+
 }  // namespace
 
+TEST(Operators, CorrectedGradientOnAFreeSurface2D) {
+  check_corrected_gradient_on_free_surface<2>();
+}
+TEST(Operators, CorrectedGradientOnAFreeSurface3D) {
+  check_corrected_gradient_on_free_surface<3>();
+}
 TEST(Operators, LatticeGradientAndLaplacian2D) { check_linear_and_quadratic<2>(0.0, 1e-3, 1e-6); }
 TEST(Operators, LatticeGradientAndLaplacian3D) { check_linear_and_quadratic<3>(0.0, 1e-3, 1e-6); }
 TEST(Operators, JitteredCorrectedGradient2D) { check_linear_and_quadratic<2>(0.05, 0.02, 0.1); }

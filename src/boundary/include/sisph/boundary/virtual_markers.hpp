@@ -12,6 +12,7 @@
 /// the wall pressure is extrapolated instead (boundary/wall_pressure.hpp).
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -34,7 +35,14 @@ struct MarkerStencil {
   std::vector<Vec<D>> marker;             ///< x_m (x_w itself where the wall has no marker)
   std::vector<Vec<D>> normal;             ///< n (zero where there is no marker)
   std::vector<std::uint8_t> active;       ///< a wall row whose marker is wet (in the fluid)
-  std::size_t markers_in_solid = 0;       ///< markers inside another wall (covered: inactive)
+  /// A wall row out of the water (above the water line, beside a splash): its marker is not
+  /// covered and its support holds more air than fluid, V sum_f W(x_m - x_f) < V n0 - V sum_f W -
+  /// V sum_s W(x_m - x_s) (s every non-fluid particle; V n0 the full support). Unlike the absolute
+  /// wetness this does not take the wall particles behind an edge or a corner, whose markers share
+  /// their support with the walls, for dry. Such a wall particle does not stand in for fluid in
+  /// the free-surface test (sph/operators.hpp, free_surface).
+  std::vector<std::uint8_t> dry;
+  std::size_t markers_in_solid = 0;  ///< markers inside another wall (covered: inactive)
 
   [[nodiscard]] std::size_t n_rows() const { return offsets.size() - 1; }
 
@@ -65,6 +73,7 @@ MarkerStencil<D> build_marker_stencil(std::span<const Vec<D>> x, std::span<const
   st.marker.assign(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(n_owned));
   st.normal.assign(n_owned, Vec<D>::Zero());
   st.active.assign(n_owned, 0);
+  st.dry.assign(n_owned, 0);
   const double support = k.support(), s2 = support * support;
   const double eps = 1e-9 * k.h;
 
@@ -76,6 +85,20 @@ MarkerStencil<D> build_marker_stencil(std::span<const Vec<D>> x, std::span<const
       xf.push_back(x[j]);
     }
   const CellGrid<D> grid(std::span<const Vec<D>>(xf), support);
+  std::vector<Vec<D>> xsolid;
+  for (std::size_t j = 0; j < x.size(); ++j)
+    if (kind[j] != Kind::Fluid) xsolid.push_back(x[j]);
+  const CellGrid<D> solid_grid(std::span<const Vec<D>>(xsolid), support);
+  const double full = volume * lattice_number_density<D>(k, std::pow(volume, 1.0 / D));
+  // V sum_j W(x_m - x_j) over the points of one grid.
+  auto kernel_sum = [&](const CellGrid<D>& g, const std::vector<Vec<D>>& pts, const Vec<D>& xm) {
+    double sum = 0.0;
+    g.for_each_candidate(xm, [&](std::uint32_t c) {
+      const double r2 = (pts[c] - xm).squaredNorm();
+      if (r2 < s2) sum += volume * k.w(std::sqrt(r2));
+    });
+    return sum;
+  };
 
   using Moment = Eigen::Matrix<double, D + 1, D + 1>;
   using Basis = Eigen::Matrix<double, D + 1, 1>;
@@ -115,6 +138,15 @@ MarkerStencil<D> build_marker_stencil(std::span<const Vec<D>> x, std::span<const
         // wall's edges.
         const bool covered = walls.solid_at(xm, eps) >= 0;
         if (covered) ++st.markers_in_solid;
+        if (!covered) {
+          // `wet` belongs to the last candidate tried; the marker kept may be another one.
+          const double fluid_sum = wet >= min_wetness ? wet : kernel_sum(grid, xf, xm);
+          // Dry: fluid_sum < full - fluid_sum - solid_sum; the solid sum only where it decides.
+          if (fluid_sum == 0.0)
+            st.dry[i] = 1;
+          else if (2.0 * fluid_sum < full)
+            st.dry[i] = 2.0 * fluid_sum + kernel_sum(solid_grid, xsolid, xm) < full ? 1 : 0;
+        }
         if (!covered && !near.empty() && wet >= min_wetness) {
           // Moment matrix of the linear basis (1, (x_j - x_m) / h); its weights reproduce
           // constant and linear fields exactly. Shepard where it is near singular.

@@ -1,6 +1,8 @@
 #pragma once
 /// SPH operators over a neighbour list, for rows i in [0, nl.n_rows()). V is the constant particle
 /// volume d0^D (the fluid is incompressible, so every particle keeps its initial volume).
+#include <cmath>
+#include <cstdint>
 #include <span>
 #include <type_traits>
 #include <vector>
@@ -51,15 +53,22 @@ double lattice_number_density(const K& k, double d0) {
   return n;
 }
 
-/// Kernel gradient correction (Bonet & Lok 1999): L_i = (sum_j V (x_j - x_i) (x) grad_i W_ij)^-1,
-/// so that L_i sum_j V (f_j - f_i) grad_i W_ij is exact for linear f. Where the support is badly
-/// truncated (free surface: |det| below `min_det`) L_i is the identity.
+/// Kernel gradient correction (Bonet & Lok 1999): L_i = (B_i^T)^-1,
+/// B_i = sum_j V (x_j - x_i) (x) grad_i W_ij, so that L_i sum_j V (f_j - f_i) grad_i W_ij is exact
+/// for linear f. Where the support is badly truncated L_i is the identity: where the geometric mean
+/// of B_i's principal values, |det B_i|^(1/D), is below `min_mean` (default sqrt(0.3): the test
+/// |det B_i| < 0.3 in 2D). A threshold on det B itself would depend on the dimension: a particle
+/// on a flat free surface has det B = 0.37 in 2D but 0.29 in 3D (h = 1.3 d0, Wendland C2), so in
+/// 3D the surface layer sat at the switch and flipped between corrected and uncorrected gradients
+/// (the uncorrected one holds half the hydrostatic gradient) as it moved by 0.05 d0.
 template <int D, class K>
 std::vector<Mat<D>> gradient_correction(const NeighbourList& nl, std::span<const Vec<D>> x,
-                                        const K& k, double volume, double min_det = 0.3) {
+                                        const K& k, double volume,
+                                        double min_mean = std::sqrt(0.3)) {
   std::vector<Mat<D>> b(nl.n_rows(), Mat<D>::Zero());
   for_each_pair<D>(nl, x, k,
                    [&](const Pair<D>& p) { b[p.i] -= volume * p.rij * p.gradw.transpose(); });
+  const double min_det = std::pow(min_mean, D);
   for (auto& m : b) {
     const double det = m.determinant();
     // sum_j V (f_j - f_i) grad W = B^T grad f for linear f, so L = (B^T)^-1.
@@ -76,6 +85,29 @@ std::vector<double> position_divergence(const NeighbourList& nl, std::span<const
   std::vector<double> d(nl.n_rows(), 0.0);
   for_each_pair<D>(nl, x, k, [&](const Pair<D>& p) { d[p.i] -= volume * p.rij.dot(p.gradw); });
   return d;
+}
+
+/// Free-surface test of the rows i with candidate[i] (fluid): n_i < beta n0 and div r_i < divr_min,
+/// both summed over the neighbours j that stand in for fluid, i.e. all but those with ignored[j]
+/// (owned and ghost entries; wall particles out of the water). A wall above the water line fills
+/// the part of a support the air leaves empty, so with it counted a particle on the surface next
+/// to the wall looks interior: at a vertical edge of a 3D tank, where two walls do so, the top
+/// particle has div r = 2.47 (the 3D threshold is 2.4) and became an unknown of the PPE.
+template <int D, class K>
+std::vector<std::uint8_t> free_surface(const NeighbourList& nl, std::span<const Vec<D>> x,
+                                       const K& k, double volume, double n0, double beta,
+                                       double divr_min, std::span<const std::uint8_t> candidate,
+                                       std::span<const std::uint8_t> ignored) {
+  std::vector<double> n(nl.n_rows(), k.w(0.0)), divr(nl.n_rows(), 0.0);
+  for_each_pair<D>(nl, x, k, [&](const Pair<D>& p) {
+    if (!candidate[p.i] || ignored[p.j]) return;
+    n[p.i] += p.w;
+    divr[p.i] -= volume * p.rij.dot(p.gradw);
+  });
+  std::vector<std::uint8_t> surface(nl.n_rows(), 0);
+  for (std::size_t i = 0; i < nl.n_rows(); ++i)
+    surface[i] = candidate[i] && n[i] < beta * n0 && divr[i] < divr_min ? 1 : 0;
+  return surface;
 }
 
 /// Divergence of a vector field, difference form with optional correction matrices L:
