@@ -2,8 +2,8 @@
 name: hydrostatic_3d
 dimension: 3
 domain:
-  min: [-0.05, -0.05, -0.05]
-  max: [0.17, 0.17, 0.6]
+  min: [-0.1, -0.1, -0.1]
+  max: [0.22, 0.22, 0.6]
 fluid:
   density: 1000
   viscosity: 1.0e-6

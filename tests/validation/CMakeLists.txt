@@ -1,7 +1,13 @@
 # Validation against closed-form solutions and published data (../shared/validation, copied where
 # noted). Each test runs a shipped scene in-process with a few --set overrides.
 sisph_test(NAME test_hydrostatic SOURCES test_hydrostatic.cpp LIBS sisph::config sisph::solver
-           LABELS validation TIMEOUT 1200)
+           LABELS validation TIMEOUT 1200 ARGS --gtest_filter=*Tank2D)
+# The 3D tank (d0 = 2 cm, to 0.8 s) on 2 ranks.
+add_test(NAME test_hydrostatic_3d_np2
+         COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 --oversubscribe
+                 $<TARGET_FILE:test_hydrostatic> --gtest_filter=*Tank3D)
+set_tests_properties(test_hydrostatic_3d_np2 PROPERTIES LABELS validation TIMEOUT 900 PROCESSORS 2
+                     ENVIRONMENT "OMPI_MCA_rmaps_base_oversubscribe=1")
 sisph_test(NAME test_dambreak SOURCES test_dambreak.cpp LIBS sisph::config sisph::solver
            LABELS validation TIMEOUT 1200)
 sisph_test(NAME test_channel_flows SOURCES test_channel_flows.cpp

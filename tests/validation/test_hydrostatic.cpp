@@ -1,11 +1,12 @@
-// Hydrostatic tank in 2D (docs/validation.md; the 3D tank does not hold yet, see there): after t =
-// 10 sqrt(H/g)
+// Hydrostatic tank in 2D and 3D (docs/validation.md): after the settling time
 // - the time-averaged pressure at probes from the bottom to near the surface is within 2 % of
-//   rho g H of rho g (H_s - z), H_s the measured free surface (height probe);
+//   rho g H of rho g (H_s - z), H_s the measured free surface (height probe); in the coarse 3D
+//   run of rho g (H_p - z), H_p below (see there);
 // - the time-averaged pressure of the wall particles next to the fluid (bottom, and side walls
 //   between 0.1 H and 0.9 H) is within 1 % of rho g H of rho g (H_p - z), H_p the mean height of
 //   the free-surface particles (where the method puts p = 0);
-// - the fluid is at rest (speed RMS < 0.5 %, max < 3 % of sqrt(g H)).
+// - the fluid is at rest (speed RMS < 0.5 %, max < 3 % of sqrt(g H) at every step of the
+//   averaging window) and no fluid particle is ever inside a wall or outside the domain.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -19,25 +20,49 @@ using namespace sisph;
 
 namespace {
 
+/// Runs a shipped scene to t_end with the overrides and checks the still water from t_settle on.
 template <int D>
-void run_hydrostatic(const std::string& file, double t_end) {
-  Scene scene = load_scene(std::string(SISPH_SOURCE_DIR) + "/inputs/" + file,
-                           {"time.end=" + std::to_string(t_end)});
+void run_hydrostatic(const std::string& file, double t_end, double t_settle,
+                     bool probes_against_particles, std::vector<std::string> overrides = {}) {
+  overrides.push_back("time.end=" + std::to_string(t_end));
+  Scene scene = load_scene(std::string(SISPH_SOURCE_DIR) + "/inputs/" + file, overrides);
   const double H = scene.fluid_blocks[0].max[D - 1] - scene.fluid_blocks[0].min[D - 1];
   const double g = std::abs(scene.fluid.gravity[D - 1]);
   const double rho = scene.fluid.density;
-  const double t_settle = 10.0 * std::sqrt(H / g);
+  const double c = std::sqrt(g * H);
   RunOptions opts;
   opts.progress = false;
   Simulation<D> sim(MPI_COMM_WORLD, scene, opts);
+  const std::int64_t fluid0 = sim.counts().fluid;
   const std::size_t np = scene.probes.size();
   std::vector<double> sum(np, 0.0);
   int samples = 0;
   const double d0 = scene.particles.spacing;
-  const double x_lo = scene.walls[0].min[0], x_hi = scene.walls[0].max[0];
+  const auto& lo = scene.walls[0].min;
+  const auto& hi = scene.walls[0].max;
+  // Is x within the middle 80 % of the tank along every horizontal axis?
+  auto central = [&](const Vec<D>& x) {
+    for (int a = 0; a < D - 1; ++a) {
+      const double w = hi[a] - lo[a];
+      if (x[a] < lo[a] + 0.1 * w || x[a] > hi[a] - 0.1 * w) return false;
+    }
+    return true;
+  };
+  // Horizontal position of a wall particle: 0 over the floor, 1 in the first layer of a side wall
+  // (one horizontal coordinate half a spacing outside the tank, the others inside), -1 otherwise.
+  auto wall_place = [&](const Vec<D>& x) {
+    int outside = 0, first_layer = 0;
+    for (int a = 0; a < D - 1; ++a) {
+      if (x[a] > lo[a] && x[a] < hi[a]) continue;
+      ++outside;
+      if (std::abs(x[a] - (lo[a] - 0.5 * d0)) < 1e-6 || std::abs(x[a] - (hi[a] + 0.5 * d0)) < 1e-6)
+        ++first_layer;
+    }
+    return outside == 0 ? 0 : (outside == 1 && first_layer == 1 ? 1 : -1);
+  };
   // Wall particles of the first layer: p_w - rho g (H_p - z_w), summed over samples.
   std::array<double, 2> wall_dev{0.0, 0.0};  // bottom, side
-  double hp_sum = 0.0;
+  double hp_sum = 0.0, rms_max = 0.0, speed_max = 0.0;
   while (sim.time() < t_end - 1e-9) {
     sim.step();
     if (sim.time() < t_settle) continue;
@@ -46,26 +71,32 @@ void run_hydrostatic(const std::string& file, double t_end) {
     ++samples;
     const auto& p = sim.particles();
     const auto& fs = sim.free_surface();
-    double zs = 0.0, ns = 0.0;
-    for (std::size_t i = 0; i < p.n_owned; ++i)
-      if (p.kind[i] == Kind::Fluid && fs[i] && p.x[i][0] > x_lo + 0.1 * (x_hi - x_lo) &&
-          p.x[i][0] < x_hi - 0.1 * (x_hi - x_lo)) {
+    double zs = 0.0, ns = 0.0, s2 = 0.0, smax = 0.0, nf = 0.0;
+    for (std::size_t i = 0; i < p.n_owned; ++i) {
+      if (p.kind[i] != Kind::Fluid) continue;
+      s2 += p.v[i].squaredNorm();
+      smax = std::max(smax, p.v[i].norm());
+      nf += 1;
+      if (fs[i] && central(p.x[i])) {
         zs += p.x[i][D - 1];
         ns += 1;
       }
+    }
+    rms_max =
+        std::max(rms_max, std::sqrt(all_sum(MPI_COMM_WORLD, s2) / all_sum(MPI_COMM_WORLD, nf)));
+    speed_max = std::max(speed_max, all_max(MPI_COMM_WORLD, smax));
     const double hp = all_sum(MPI_COMM_WORLD, zs) / all_sum(MPI_COMM_WORLD, ns);
     hp_sum += hp;
     double dev_bottom = 0.0, n_bottom = 0.0, dev_side = 0.0, n_side = 0.0;
     for (std::size_t i = 0; i < p.n_owned; ++i) {
       if (p.kind[i] != Kind::Wall) continue;
-      const double x = p.x[i][0], z = p.x[i][D - 1];
+      const double z = p.x[i][D - 1];
       const double dev = p.p[i] - rho * g * (hp - z);
-      if (std::abs(z + 0.5 * d0) < 1e-6 && x > x_lo && x < x_hi) {
+      const int place = wall_place(p.x[i]);
+      if (std::abs(z + 0.5 * d0) < 1e-6 && place == 0) {
         dev_bottom += dev;
         n_bottom += 1;
-      } else if ((std::abs(x - (x_lo - 0.5 * d0)) < 1e-6 ||
-                  std::abs(x - (x_hi + 0.5 * d0)) < 1e-6) &&
-                 z > 0.1 * H && z < 0.9 * H) {
+      } else if (place == 1 && z > 0.1 * H && z < 0.9 * H) {
         dev_side += dev;
         n_side += 1;
       }
@@ -78,38 +109,54 @@ void run_hydrostatic(const std::string& file, double t_end) {
   for (std::size_t k = 0; k < np; ++k)
     if (scene.probes[k].type == ProbeSpec::Type::Height) hs = sum[k] / samples;
   EXPECT_NEAR(hs, H, 0.05 * H) << "free surface drifted";
-  if (comm_rank(MPI_COMM_WORLD) == 0)
+  if (comm_rank(MPI_COMM_WORLD) == 0) {
     std::printf(
         "H_s %.4f m, free-surface particles at %.4f m; wall pressure - rho g (H_p - z): "
-        "bottom %.2f Pa, side %.2f Pa (1 %% of rho g H = %.1f Pa)\n",
-        hs, hp_sum / samples, wall_dev[0] / samples, wall_dev[1] / samples, 0.01 * rho * g * H);
+        "bottom %.2f Pa, side %.2f Pa (1 %% of rho g H = %.1f Pa); speed RMS at most %.3g %%, "
+        "max %.3g %% of sqrt(g H)\n",
+        hs, hp_sum / samples, wall_dev[0] / samples, wall_dev[1] / samples, 0.01 * rho * g * H,
+        100.0 * rms_max / c, 100.0 * speed_max / c);
+    for (std::size_t k = 0; k < np; ++k)
+      if (scene.probes[k].type == ProbeSpec::Type::Pressure)
+        std::printf("  %s: %.1f Pa, rho g (H_s - z) = %.1f Pa, rho g (H_p - z) = %.1f Pa\n",
+                    scene.probes[k].name.c_str(), sum[k] / samples,
+                    rho * g * (hs - scene.probes[k].at[D - 1]),
+                    rho * g * (hp_sum / samples - scene.probes[k].at[D - 1]));
+  }
   EXPECT_LT(std::abs(wall_dev[0] / samples), 0.01 * rho * g * H) << "bottom wall pressure";
   EXPECT_LT(std::abs(wall_dev[1] / samples), 0.01 * rho * g * H) << "side wall pressure";
+  // The method puts p = 0 at the free-surface particles, half a spacing below the surface the
+  // height probe reports: the probes are that much (rho g d0 / 2) below rho g (H_s - z), 1.2 % of
+  // rho g H at d0 = 1 cm, 2.5 % at 2 cm. The coarse run checks them against H_p, and that H_p is
+  // the surface less half a spacing.
+  const double hp = hp_sum / samples;
+  if (probes_against_particles) {
+    EXPECT_NEAR(hs - hp, 0.5 * d0, 0.1 * d0);
+  }
+  const double href = probes_against_particles ? hp : hs;
   for (std::size_t k = 0; k < np; ++k) {
     if (scene.probes[k].type != ProbeSpec::Type::Pressure) continue;
     const double z = scene.probes[k].at[D - 1];
-    const double expect = rho * g * (hs - z);
+    const double expect = rho * g * (href - z);
     EXPECT_NEAR(sum[k] / samples, expect, 0.02 * rho * g * H)
-        << scene.probes[k].name << " (z = " << z << " m, H_s = " << hs << " m)";
+        << scene.probes[k].name << " (z = " << z << " m, reference surface " << href << " m)";
   }
-  const auto& p = sim.particles();
-  double s2 = 0.0, smax = 0.0;
-  long nf = 0;
-  for (std::size_t i = 0; i < p.n_owned; ++i) {
-    if (p.kind[i] != Kind::Fluid) continue;
-    s2 += p.v[i].squaredNorm();
-    smax = std::max(smax, p.v[i].norm());
-    ++nf;
-  }
-  s2 = all_sum(MPI_COMM_WORLD, s2);
-  nf = all_sum(MPI_COMM_WORLD, nf);
-  smax = all_max(MPI_COMM_WORLD, smax);
-  const double c = std::sqrt(g * H);
-  EXPECT_LT(std::sqrt(s2 / nf), 0.005 * c) << "speed RMS";
-  EXPECT_LT(smax, 0.03 * c) << "max speed";
-  EXPECT_EQ(sim.counts().fluid, static_cast<std::int64_t>(nf));
+  EXPECT_LT(rms_max, 0.005 * c) << "speed RMS";
+  EXPECT_LT(speed_max, 0.03 * c) << "max speed";
+  EXPECT_EQ(sim.counts().fluid, fluid0) << "fluid particles lost";
+  EXPECT_EQ(sim.boundary_counts().fluid_in_walls_max, 0) << "fluid inside a wall";
+  EXPECT_EQ(sim.boundary_counts().fluid_outside_domain_max, 0) << "fluid outside the domain";
 }
 
 }  // namespace
 
-TEST(Hydrostatic, Tank2D) { run_hydrostatic<2>("hydrostatic_2d.yaml", 3.0); }
+// Settles by t = 10 sqrt(H/g) = 2.02 s, averaged to 3 s.
+TEST(Hydrostatic, Tank2D) {
+  run_hydrostatic<2>("hydrostatic_2d.yaml", 3.0, 10.0 * std::sqrt(0.4 / 9.81), false);
+}
+
+// The 3D tank at d0 = 2 cm (6 x 6 x 20 fluid particles) so that the CI can afford it: averaged
+// from 0.4 s (2 sqrt(H/g)) to 0.8 s.
+TEST(Hydrostatic, Tank3D) {
+  run_hydrostatic<3>("hydrostatic_3d.yaml", 0.8, 0.4, true, {"particles.spacing=0.02"});
+}
