@@ -87,12 +87,13 @@ std::vector<double> position_divergence(const NeighbourList& nl, std::span<const
   return d;
 }
 
-/// Free-surface test of the rows i with candidate[i] (fluid): n_i < beta n0 and div r_i < divr_min,
-/// both summed over the neighbours j that stand in for fluid, i.e. all but those with ignored[j]
-/// (owned and ghost entries; wall particles out of the water). A wall above the water line fills
-/// the part of a support the air leaves empty, so with it counted a particle on the surface next
-/// to the wall looks interior: at a vertical edge of a 3D tank, where two walls do so, the top
-/// particle has div r = 2.47 (the 3D threshold is 2.4) and became an unknown of the PPE.
+/// Free-surface test of the rows i with candidate[i] (fluid): n_i < beta n0 (every neighbour) and
+/// div r_i < divr_min, div r summed over the neighbours j that stand in for fluid, i.e. all but
+/// those with ignored[j] (owned and ghost entries; wall particles out of the water). A wall above
+/// the water line fills the part of a support the air leaves empty, so with it counted a particle
+/// on the surface next to the wall looks interior: at a vertical edge of a 3D tank, where two walls
+/// do so, the top particle has div r = 2.47 (the 3D threshold is 2.4) and became an unknown of the
+/// PPE. (Leaving them out of n as well put a fluid particle of the 2D dam break into a wall.)
 template <int D, class K>
 std::vector<std::uint8_t> free_surface(const NeighbourList& nl, std::span<const Vec<D>> x,
                                        const K& k, double volume, double n0, double beta,
@@ -100,9 +101,9 @@ std::vector<std::uint8_t> free_surface(const NeighbourList& nl, std::span<const 
                                        std::span<const std::uint8_t> ignored) {
   std::vector<double> n(nl.n_rows(), k.w(0.0)), divr(nl.n_rows(), 0.0);
   for_each_pair<D>(nl, x, k, [&](const Pair<D>& p) {
-    if (!candidate[p.i] || ignored[p.j]) return;
+    if (!candidate[p.i]) return;
     n[p.i] += p.w;
-    divr[p.i] -= volume * p.rij.dot(p.gradw);
+    if (!ignored[p.j]) divr[p.i] -= volume * p.rij.dot(p.gradw);
   });
   std::vector<std::uint8_t> surface(nl.n_rows(), 0);
   for (std::size_t i = 0; i < nl.n_rows(); ++i)
