@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Sets up, builds and runs the whole test suite except the `long` tier (ctest -LE long).
 # TEST_LABELS=... selects a tier (e.g. unit|mpi); SISPH_SANITIZE=1 builds build-asan with
-# AddressSanitizer + UBSan and runs the unit and MPI tiers there.
+# AddressSanitizer + UBSan and runs the unit and MPI tiers there. ctest runs as many tests at once
+# as there are cores; an MPI test reserves one core per rank (PROCESSORS).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
@@ -11,13 +12,13 @@ if [ "${SISPH_SANITIZE:-0}" = 1 ]; then
   BUILD_DIR=build-asan BUILD_TYPE=RelWithDebInfo CMAKE_ARGS="-DSISPH_SANITIZE=ON" \
     SISPH_SKIP_PYTHON=1 bash scripts/setup.sh
   cd build-asan
-  ASAN_OPTIONS=detect_leaks=0 ctest --output-on-failure -L "unit|mpi"
+  ASAN_OPTIONS=detect_leaks=0 ctest --output-on-failure -j "$(nproc)" -L "unit|mpi"
   exit 0
 fi
 bash scripts/setup.sh
 cd build
 if [ -n "${TEST_LABELS:-}" ]; then
-  ctest --output-on-failure -L "$TEST_LABELS"
+  ctest --output-on-failure -j "$(nproc)" -L "$TEST_LABELS"
 else
-  ctest --output-on-failure -LE long
+  ctest --output-on-failure -j "$(nproc)" -LE long
 fi

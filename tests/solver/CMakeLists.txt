@@ -19,7 +19,7 @@ if(TARGET sisph)
            COMMAND ${MPIEXEC_EXECUTABLE} -n 2 --oversubscribe $<TARGET_FILE:sisph> run
                    ${CMAKE_SOURCE_DIR}/inputs/dambreak_2d.yaml --out ${CMAKE_BINARY_DIR}/app_run_out
                    --set time.end=0.01 --set particles.spacing=0.05 -log_view -ppe_ksp_type gmres)
-  set_tests_properties(app_run_log_view PROPERTIES LABELS mpi
+  set_tests_properties(app_run_log_view PROPERTIES LABELS mpi PROCESSORS 2
     PASS_REGULAR_EXPRESSION "PPE solve.*-ppe_ksp_type gmres|PPE solve")
   foreach(mode kill ppe signal)
     add_test(NAME app_checkpoint_${mode}
