@@ -109,6 +109,29 @@ constexpr auto kSchema = std::to_array<SchemaEntry>({
     {"geometry.walls.#.motion.start", Shape::Scalar},
     {"geometry.walls.#.motion.direction", Shape::Vector},
     {"geometry.walls.#.motion.acceleration", Shape::Scalar},
+    {"bodies", Shape::List},
+    {"bodies.#", Shape::Map},
+    {"bodies.#.name", Shape::Scalar},
+    {"bodies.#.shape", Shape::Map},
+    {"bodies.#.shape.type", Shape::Scalar},
+    {"bodies.#.shape.size", Shape::Vector},
+    {"bodies.#.shape.radius", Shape::Scalar},
+    {"bodies.#.shape.length", Shape::Scalar},
+    {"bodies.#.shape.axis", Shape::Scalar},
+    {"bodies.#.shape.parts", Shape::List},
+    {"bodies.#.shape.parts.#", Shape::Map},
+    {"bodies.#.shape.parts.#.min", Shape::Vector},
+    {"bodies.#.shape.parts.#.max", Shape::Vector},
+    {"bodies.#.density", Shape::Scalar},
+    {"bodies.#.mass", Shape::Scalar},
+    {"bodies.#.position", Shape::Vector},
+    {"bodies.#.angle", Shape::Scalar},
+    {"bodies.#.axis", Shape::Vector},
+    {"bodies.#.velocity", Shape::Vector},
+    {"bodies.#.angular_velocity", Shape::Vector},
+    {"bodies.#.motion", Shape::Scalar},
+    {"bodies.#.layers", Shape::Scalar},
+    {"bodies.#.slip", Shape::Scalar},
     {"probes", Shape::List},
     {"probes.#", Shape::Map},
     {"probes.#.name", Shape::Scalar},
@@ -290,6 +313,16 @@ constexpr auto kMotionTypes = std::to_array<Choice<WallMotion::Type>>({
 constexpr auto kInterpolations = std::to_array<Choice<MarkerInterpolation>>({
     {"linear", MarkerInterpolation::Linear},
     {"shepard", MarkerInterpolation::Shepard},
+});
+constexpr auto kBodyShapes = std::to_array<Choice<BodySpec::Shape>>({
+    {"box", BodySpec::Shape::Box},
+    {"cylinder", BodySpec::Shape::Cylinder},
+    {"union", BodySpec::Shape::Union},
+});
+constexpr auto kBodyMotions = std::to_array<Choice<BodySpec::Motion>>({
+    {"free", BodySpec::Motion::Free},
+    {"fixed", BodySpec::Motion::Fixed},
+    {"planar", BodySpec::Motion::Planar},
 });
 constexpr auto kProbeTypes = std::to_array<Choice<ProbeSpec::Type>>({
     {"pressure", ProbeSpec::Type::Pressure},
@@ -893,6 +926,93 @@ bool valid_probe_name(std::string_view name) {
   });
 }
 
+/// Rigid bodies (issue 4): shape, mass (density xor mass), initial pose and velocity, motion.
+void read_bodies(const Reader& r, const MapView& root, Scene& s) {
+  const auto bodies = root.get("bodies");
+  if (!bodies) return;
+  const int dim = s.dimension;
+  constexpr double kDeg = 3.14159265358979323846 / 180.0;
+  for (const Item& b : r.list(*bodies)) {
+    const MapView m(r, b);
+    m.allow_schema("bodies.#");
+    BodySpec body;
+    const Item name = m.need("name");
+    body.name = r.text(name);
+    for (const auto& o : s.bodies)
+      if (o.name == body.name) r.fail(name, "duplicate body name '" + body.name + "'");
+    const MapView sh(r, m.need("shape"));
+    sh.allow_schema("bodies.#.shape");
+    body.shape = r.choice(sh.need("type"), kBodyShapes);
+    switch (body.shape) {
+      case BodySpec::Shape::Box: {
+        constexpr auto keys = std::to_array<std::string_view>({"type", "size"});
+        sh.restrict_to(keys, "a 'box' shape");
+        const Item size = sh.need("size");
+        body.size = r.vector(size, dim);
+        for (int d = 0; d < dim; ++d)
+          if (!(body.size[d] > 0.0)) r.fail(size, "box sizes must be > 0");
+        break;
+      }
+      case BodySpec::Shape::Cylinder: {
+        constexpr auto keys = std::to_array<std::string_view>({"type", "radius", "length", "axis"});
+        sh.restrict_to(keys, "a 'cylinder' shape");
+        body.radius = r.number(sh.need("radius"), kPositive);
+        if (dim == 3) {
+          body.length = r.number(sh.need("length"), kPositive);
+          body.cylinder_axis = sh.choice("axis", kComponents, 2);
+        }
+        break;
+      }
+      case BodySpec::Shape::Union: {
+        constexpr auto keys = std::to_array<std::string_view>({"type", "parts"});
+        sh.restrict_to(keys, "a 'union' shape");
+        const Item parts = sh.need("parts");
+        for (const Item& part : r.list(parts)) {
+          const MapView pm(r, part);
+          pm.allow_schema("bodies.#.shape.parts.#");
+          const Vec3 lo = r.vector(pm.need("min"), dim);
+          const Item max_item = pm.need("max");
+          const Vec3 hi = r.vector(max_item, dim);
+          check_box(r, max_item, lo, hi, dim);
+          body.parts.push_back({lo, hi});
+        }
+        if (body.parts.empty()) r.fail(parts, "a union needs at least one part");
+        break;
+      }
+    }
+    const auto density = m.get("density"), mass = m.get("mass");
+    if (density && mass) r.fail(*mass, "give either density or mass, not both");
+    if (!density && !mass) r.fail(m.item(), "body '" + body.name + "' needs a density or a mass");
+    if (density) body.density = r.number(*density, kPositive);
+    if (mass) body.mass = r.number(*mass, kPositive);
+    const Item pos = m.need("position");
+    body.position = r.vector(pos, dim);
+    check_inside(r, pos, body.position, s.domain, dim);
+    body.angle = m.number("angle", 0.0, Range{}) * kDeg;
+    if (const auto ax = m.get("axis")) {
+      if (dim == 2) r.fail(*ax, "a 2D body turns about z: no axis");
+      body.axis = r.vector(*ax, dim);
+      const double n = std::sqrt(body.axis[0] * body.axis[0] + body.axis[1] * body.axis[1] +
+                                 body.axis[2] * body.axis[2]);
+      if (!(n > 0.0)) r.fail(*ax, "the rotation axis must be a non-zero vector");
+      for (auto& c : body.axis) c /= n;
+    }
+    if (const auto v = m.get("velocity")) body.velocity = r.vector(*v, dim);
+    if (const auto w = m.get("angular_velocity")) {
+      if (dim == 2)
+        body.angular_velocity[2] = r.number(*w);
+      else
+        body.angular_velocity = r.vector(*w, 3);
+    }
+    body.motion = m.choice("motion", kBodyMotions, BodySpec::Motion::Free);
+    if (body.motion == BodySpec::Motion::Planar && dim == 2)
+      r.fail(*m.get("motion"), "'planar' is for 3D bodies (a 2D body moves in its plane)");
+    body.layers = m.integer("layers", 3, 1);
+    body.slip = m.number("slip", 0.0, kUnit);
+    s.bodies.push_back(body);
+  }
+}
+
 void read_probes(const Reader& r, const MapView& root, Scene& s) {
   const auto probes = root.get("probes");
   if (!probes) return;
@@ -981,6 +1101,7 @@ Scene build_scene(const Reader& r, const Item& root_item, const std::string& sou
   read_boundary(r, root, s);
   read_output(r, root, s);
   read_geometry(r, root, s);
+  read_bodies(r, root, s);
   read_probes(r, root, s);
   return s;
 }
@@ -1316,6 +1437,44 @@ std::string scene_to_yaml(const Scene& s) {
         o << "        acceleration: " << fmt(mo.acceleration) << "\n";
         break;
     }
+  }
+  o << "bodies:" << (s.bodies.empty() ? " []" : "") << "\n";
+  for (const auto& b : s.bodies) {
+    o << "  - name: " << quote(b.name) << "\n";
+    o << "    shape:\n";
+    o << "      type: " << name_of(kBodyShapes, b.shape) << "\n";
+    switch (b.shape) {
+      case BodySpec::Shape::Box:
+        o << "      size: " << vec(b.size, dim) << "\n";
+        break;
+      case BodySpec::Shape::Cylinder:
+        o << "      radius: " << fmt(b.radius) << "\n";
+        if (dim == 3) {
+          o << "      length: " << fmt(b.length) << "\n";
+          o << "      axis: " << name_of(kComponents, b.cylinder_axis) << "\n";
+        }
+        break;
+      case BodySpec::Shape::Union:
+        o << "      parts:\n";
+        for (const auto& pt : b.parts)
+          o << "        - {min: " << vec(pt[0], dim) << ", max: " << vec(pt[1], dim) << "}\n";
+        break;
+    }
+    if (b.mass > 0.0)
+      o << "    mass: " << fmt(b.mass) << "\n";
+    else
+      o << "    density: " << fmt(b.density) << "\n";
+    o << "    position: " << vec(b.position, dim) << "\n";
+    o << "    angle: " << fmt(b.angle * 180.0 / 3.14159265358979323846) << "\n";
+    if (dim == 3) o << "    axis: " << vec(b.axis, 3) << "\n";
+    o << "    velocity: " << vec(b.velocity, dim) << "\n";
+    if (dim == 2)
+      o << "    angular_velocity: " << fmt(b.angular_velocity[2]) << "\n";
+    else
+      o << "    angular_velocity: " << vec(b.angular_velocity, 3) << "\n";
+    o << "    motion: " << name_of(kBodyMotions, b.motion) << "\n";
+    o << "    layers: " << b.layers << "\n";
+    o << "    slip: " << fmt(b.slip) << "\n";
   }
   o << "probes:" << (s.probes.empty() ? " []" : "") << "\n";
   for (const auto& p : s.probes) {

@@ -144,6 +144,27 @@ void expect_same(const Scene& a, const Scene& b) {
     EXPECT_EQ(ma.direction, mb.direction) << "wall " << i;
     EXPECT_EQ(ma.acceleration, mb.acceleration) << "wall " << i;
   }
+  ASSERT_EQ(a.bodies.size(), b.bodies.size());
+  for (std::size_t i = 0; i < a.bodies.size(); ++i) {
+    const auto &x = a.bodies[i], &y = b.bodies[i];
+    EXPECT_EQ(x.name, y.name);
+    EXPECT_EQ(x.shape, y.shape);
+    EXPECT_EQ(x.size, y.size);
+    EXPECT_EQ(x.radius, y.radius);
+    EXPECT_EQ(x.length, y.length);
+    EXPECT_EQ(x.cylinder_axis, y.cylinder_axis);
+    EXPECT_EQ(x.parts, y.parts);
+    EXPECT_EQ(x.density, y.density);
+    EXPECT_EQ(x.mass, y.mass);
+    EXPECT_EQ(x.position, y.position);
+    EXPECT_NEAR(x.angle, y.angle, 1e-15 * (1 + std::abs(x.angle)));
+    EXPECT_EQ(x.axis, y.axis);
+    EXPECT_EQ(x.velocity, y.velocity);
+    EXPECT_EQ(x.angular_velocity, y.angular_velocity);
+    EXPECT_EQ(x.motion, y.motion);
+    EXPECT_EQ(x.layers, y.layers);
+    EXPECT_EQ(x.slip, y.slip);
+  }
   EXPECT_EQ(a.boundary.interpolation, b.boundary.interpolation);
   EXPECT_EQ(a.boundary.repulsion, b.boundary.repulsion);
   ASSERT_EQ(a.probes.size(), b.probes.size());
@@ -334,6 +355,31 @@ TEST(SceneLoader, RoundTripIsExactForAwkwardValues) {
   s.walls.push_back({WallSpec::Type::Box, {0.2, 0.2, 0.2}, {0.3, 0.3, 0.3}, 3, true, 1.0, table});
   s.boundary.interpolation = MarkerInterpolation::Shepard;
   s.boundary.repulsion = false;
+  BodySpec girder;
+  girder.name = "girder";
+  girder.shape = BodySpec::Shape::Union;
+  girder.parts = {{Vec3{-0.1, 0.0, -0.05}, Vec3{0.1, 0.02, 0.05}},
+                  {Vec3{-0.08, -0.03, -0.05}, Vec3{-0.06, 0.0, 0.05}}};
+  girder.density = 1161;
+  girder.position = {0.5, 0.4, 0.3};
+  girder.angle = 0.1;
+  girder.axis = {0.0, 0.6, 0.8};
+  girder.velocity = {0.1, 0, 0};
+  girder.angular_velocity = {0, 0.2, 0};
+  girder.motion = BodySpec::Motion::Planar;
+  girder.slip = 0.65;
+  s.bodies.push_back(girder);
+  BodySpec pier;
+  pier.name = "pier";
+  pier.shape = BodySpec::Shape::Cylinder;
+  pier.radius = 0.05;
+  pier.length = 0.4;
+  pier.cylinder_axis = 1;
+  pier.mass = 3.5;
+  pier.position = {0.7, 0.2, 0.2};
+  pier.motion = BodySpec::Motion::Fixed;
+  pier.layers = 2;
+  s.bodies.push_back(pier);
   s.probes.push_back({"p.1", ProbeSpec::Type::Pressure, {0.1, 0.2, 0.3}, 0.0, 0.0, 0});
   s.probes.push_back({"front-x", ProbeSpec::Type::Front, {0, 0, 0}, -0.25, 0.0, 0});
   s.probes.push_back({"h_2", ProbeSpec::Type::Height, {0, 0, 0}, 0.0, 0.75, 0});

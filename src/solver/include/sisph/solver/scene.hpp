@@ -102,6 +102,34 @@ struct BoundaryParams {
   bool repulsion = true;
 };
 
+/// A rigid body (issue 4). Its shape is given in its shape frame; `position` places the shape
+/// frame's origin (a box's or cylinder's centre) in the world and `angle` turns it (2D: about +z,
+/// counter-clockwise; 3D: about `axis`), both at t = 0. Mass from `density` or `mass` (exactly
+/// one), inertia from the geometry (src/rigid). `motion`: free, fixed, or planar (3D: translation
+/// in x-z, rotation about y). The body's `layers` of particles lie inside its surface; `slip` as a
+/// wall's.
+struct BodySpec {
+  enum class Shape { Box, Cylinder, Union };
+  enum class Motion { Free, Fixed, Planar };
+  std::string name;
+  Shape shape = Shape::Box;
+  Vec3 size{0, 0, 0};   ///< box: full side lengths
+  double radius = 0.0;  ///< cylinder
+  double length = 0.0;  ///< cylinder (3D): full length along `cylinder_axis`
+  int cylinder_axis = 2;
+  std::vector<std::array<Vec3, 2>> parts;  ///< union: [min, max] of each box, shape frame
+  double density = 0.0;                    ///< > 0, or 0 when `mass` is given
+  double mass = 0.0;                       ///< > 0, or 0 when `density` is given
+  Vec3 position{0, 0, 0};
+  double angle = 0.0;  ///< [rad]
+  Vec3 axis{0, 0, 1};  ///< 3D rotation axis of `angle`, unit
+  Vec3 velocity{0, 0, 0};
+  Vec3 angular_velocity{0, 0, 0};  ///< 2D: the z component
+  Motion motion = Motion::Free;
+  int layers = 3;
+  double slip = 0.0;
+};
+
 struct ProbeSpec {
   enum class Type { Pressure, Front, Height, Velocity };
   std::string name;
@@ -126,6 +154,7 @@ struct Scene {
   OutputParams output;
   std::vector<FluidBlock> fluid_blocks;
   std::vector<WallSpec> walls;
+  std::vector<BodySpec> bodies;
   std::vector<ProbeSpec> probes;
 };
 

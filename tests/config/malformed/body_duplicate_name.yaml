@@ -1,0 +1,22 @@
+# expect: duplicate body name 'b'
+dimension: 2
+domain:
+  min: [-0.2, -0.2]
+  max: [1.2, 1.2]
+particles:
+  spacing: 0.05
+time:
+  end: 0.1
+geometry:
+  fluid:
+    - min: [0, 0]
+      max: [0.5, 0.5]
+bodies:
+  - name: b
+    shape: {type: box, size: [0.1, 0.1]}
+    density: 500
+    position: [0.8, 0.8]
+  - name: b  # <- error
+    shape: {type: box, size: [0.1, 0.1]}
+    density: 500
+    position: [0.9, 0.9]

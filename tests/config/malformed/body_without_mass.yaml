@@ -1,0 +1,17 @@
+# expect: body 'b' needs a density or a mass
+dimension: 2
+domain:
+  min: [-0.2, -0.2]
+  max: [1.2, 1.2]
+particles:
+  spacing: 0.05
+time:
+  end: 0.1
+geometry:
+  fluid:
+    - min: [0, 0]
+      max: [0.5, 0.5]
+bodies:
+  - name: b  # <- error
+    shape: {type: box, size: [0.1, 0.1]}
+    position: [0.8, 0.8]
