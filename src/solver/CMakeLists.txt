@@ -1,5 +1,5 @@
 sisph_module(solver SOURCES setup.cpp simulation.cpp
-  DEPENDS sisph::core sisph::domain sisph::boundary sisph::ppe sisph::sph sisph::io
+  DEPENDS sisph::core sisph::domain sisph::boundary sisph::ppe sisph::sph sisph::io sisph::rigid
   PRIVATE_DEPENDS PkgConfig::PETSC nlohmann_json::nlohmann_json)
 target_compile_definitions(sisph_solver PRIVATE SISPH_VERSION="${PROJECT_VERSION}"
                                                 SISPH_GIT_COMMIT="${SISPH_GIT_COMMIT}")

@@ -1,5 +1,6 @@
 #include "sisph/solver/setup.hpp"
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <functional>
 
@@ -59,9 +60,13 @@ Particles<D> generate_particles(MPI_Comm comm, const Scene& scene) {
   };
 
   const double eps = 1e-9 * d0;
+  std::vector<rigid::Shape<D>> body_shapes;
+  for (const auto& b : scene.bodies) body_shapes.push_back(body_shape<D>(b));
   auto in_wall_box = [&](const Vec<D>& p) {
     for (const auto& w : scene.walls)
       if (w.type == WallSpec::Type::Box && inside(w.min, w.max, p.data(), D, -eps)) return true;
+    for (std::size_t b = 0; b < scene.bodies.size(); ++b)
+      if (rigid::inside(body_shapes[b], body_frame<D>(scene.bodies[b], p))) return true;
     return false;
   };
   for (std::size_t b = 0; b < scene.fluid_blocks.size(); ++b) {
@@ -91,8 +96,50 @@ Particles<D> generate_particles(MPI_Comm comm, const Scene& scene) {
                    });
     }
   }
+  // Bodies: their particles on a lattice in the shape frame, placed by the initial pose.
+  for (std::size_t b = 0; b < scene.bodies.size(); ++b) {
+    const auto& bs = scene.bodies[b];
+    const auto pts = rigid::body_particles(body_shapes[b], d0, bs.layers);
+    const auto n = static_cast<std::int64_t>(pts.size());
+    const std::int64_t first = n * rank / size, last = n * (rank + 1) / size;
+    const Mat<D> R = body_rotation<D>(bs);
+    const Vec<D> X = to_vec<D>(bs.position), V = to_vec<D>(bs.velocity);
+    for (std::int64_t i = first; i < last; ++i)
+      out.push_back(X + R * pts[static_cast<std::size_t>(i)], V, 0.0, base + i, Kind::Body,
+                    static_cast<std::int32_t>(b));
+    base += n;
+  }
   out.n_owned = out.size();
   return out;
+}
+
+template <int D>
+rigid::Shape<D> body_shape(const BodySpec& b) {
+  switch (b.shape) {
+    case BodySpec::Shape::Box:
+      return rigid::BoxShape<D>{0.5 * to_vec<D>(b.size)};
+    case BodySpec::Shape::Cylinder:
+      return rigid::CylinderShape<D>{b.radius, b.length, b.cylinder_axis};
+    case BodySpec::Shape::Union: {
+      std::vector<rigid::BoxPart<D>> parts;
+      for (const auto& p : b.parts)
+        parts.push_back(
+            {0.5 * (to_vec<D>(p[0]) + to_vec<D>(p[1])), 0.5 * (to_vec<D>(p[1]) - to_vec<D>(p[0]))});
+      return rigid::make_box_union<D>(parts);
+    }
+  }
+  throw InputError("unknown body shape");
+}
+
+template <int D>
+Mat<D> body_rotation(const BodySpec& b) {
+  if constexpr (D == 2) {
+    Mat<2> R;
+    R << std::cos(b.angle), -std::sin(b.angle), std::sin(b.angle), std::cos(b.angle);
+    return R;
+  } else {
+    return Eigen::AngleAxisd(b.angle, to_vec<3>(b.axis)).toRotationMatrix();
+  }
 }
 
 template <int D>
@@ -108,6 +155,20 @@ WallSet<D> wall_set(const Scene& scene) {
     s.periodic = scene.domain.periodic;
     set.shapes.push_back(s);
   }
+  for (const auto& b : scene.bodies) {
+    const auto shape = body_shape<D>(b);
+    BodySurface<D> bs;
+    bs.nearest = [shape](const Vec<D>& r) {
+      const auto q = rigid::nearest_surface(shape, r);
+      return SurfacePoint<D>{q.point, q.normal};
+    };
+    bs.inside = [shape](const Vec<D>& r, double e) {
+      return rigid::inside(shape, r) && rigid::nearest_surface(shape, r).distance < -e;
+    };
+    bs.centre = to_vec<D>(b.position);
+    bs.rotation = body_rotation<D>(b);
+    set.bodies.push_back(bs);
+  }
   return set;
 }
 
@@ -121,6 +182,10 @@ ParticleCounts count_particles(MPI_Comm comm, const Particles<D>& p) {
 
 template Particles<2> generate_particles<2>(MPI_Comm, const Scene&);
 template Particles<3> generate_particles<3>(MPI_Comm, const Scene&);
+template rigid::Shape<2> body_shape<2>(const BodySpec&);
+template rigid::Shape<3> body_shape<3>(const BodySpec&);
+template Mat<2> body_rotation<2>(const BodySpec&);
+template Mat<3> body_rotation<3>(const BodySpec&);
 template WallSet<2> wall_set<2>(const Scene&);
 template WallSet<3> wall_set<3>(const Scene&);
 template ParticleCounts count_particles<2>(MPI_Comm, const Particles<2>&);

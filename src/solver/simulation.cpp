@@ -24,6 +24,7 @@
 #include "sisph/neighbours/neighbour_list.hpp"
 #include "sisph/ppe/ppe_assembly.hpp"
 #include "sisph/ppe/ppe_solver.hpp"
+#include "sisph/rigid/shape.hpp"
 #include "sisph/sph/operators.hpp"
 
 #ifndef SISPH_VERSION
@@ -113,10 +114,12 @@ struct Simulation<D>::Impl {
   double d0, h, support, volume, rho0, n0;
   double lap_volume;   ///< V times the lattice normalisation of the Laplacian (docs/method.md)
   double grad_volume;  ///< V times the lattice normalisation of gradient and divergence
-  double repulsion_strength;  ///< D of the wall repulsion [m^2/s^2]
-  double marker_reach;        ///< wall particles deeper than this have no marker
-  WallSet<D> walls0;          ///< wall geometry at t = 0 (indexed by particle tag)
-  MarkerStencil<D> markers;   ///< virtual markers of this step (built with the neighbour list)
+  double repulsion_strength;                 ///< D of the wall repulsion [m^2/s^2]
+  double marker_reach;                       ///< wall particles deeper than this have no marker
+  WallSet<D> walls0;                         ///< wall geometry at t = 0 (indexed by particle tag)
+  std::vector<rigid::Shape<D>> body_shapes;  ///< shape frame
+  std::vector<double> body_load;  ///< per body: force (D), then torque (1 in 2D, 3 in 3D)
+  MarkerStencil<D> markers;       ///< virtual markers of this step (built with the neighbour list)
   BoundaryCounts boundary_counts;
   Vec<D> gravity;
   Particles<D> P;
@@ -134,6 +137,7 @@ struct Simulation<D>::Impl {
   double wall_start = MPI_Wtime();
   std::unique_ptr<ParticleWriter> writer;
   CsvWriter probes_csv;
+  CsvWriter bodies_csv;
   double next_output = 0.0;
   long last_output_step = -1;
   double next_checkpoint = 0.0;
@@ -170,6 +174,12 @@ struct Simulation<D>::Impl {
     repulsion_strength = 2.0 * gravity.norm() * height;
     marker_reach = support;
     walls0 = wall_set<D>(scene);
+    for (const auto& b : scene.bodies) {
+      if (b.motion != BodySpec::Motion::Fixed)
+        throw InputError("body '" + b.name +
+                         "': only fixed bodies are coupled to the fluid so far (motion: fixed)");
+      body_shapes.push_back(body_shape<D>(b));
+    }
     if (checkpoint.empty())
       P = generate_particles<D>(comm, scene);
     else
@@ -214,14 +224,56 @@ struct Simulation<D>::Impl {
     return w;
   }
 
-  /// Velocity, acceleration and slip of every wall at time tt.
+  /// Velocity, acceleration and slip of every wall, then of every body, at time tt.
   [[nodiscard]] std::vector<WallState<D>> wall_states(double tt) const {
     std::vector<WallState<D>> st;
     for (const auto& w : scene.walls) {
       const auto m = w.motion.at(tt);
       st.push_back({to_vec<D>(m.velocity), to_vec<D>(m.acceleration), w.slip});
     }
+    for (const auto& b : scene.bodies) st.push_back({Vec<D>::Zero(), Vec<D>::Zero(), b.slip});
     return st;
+  }
+
+  /// Hydrodynamic force and torque (about the body's reference point) on every body, summed over
+  /// the exposed lattice faces of its particles: a body particle whose neighbour site r +- d0 e_k
+  /// (shape frame) lies outside the body carries that face, of area d0^(D-1), with the pressure
+  /// carried to the face centre along the hydrostatic gradient, p_f = p_w + rho0 (g - A) .
+  /// (x_f - x_w). One reduction for all bodies.
+  void body_forces(std::span<const WallState<D>> state) {
+    constexpr int nt = D == 2 ? 1 : 3;
+    const std::size_t nb = scene.bodies.size();
+    std::vector<double> loc(nb * (D + nt), 0.0), glob(loc.size(), 0.0);
+    const double area = std::pow(d0, D - 1);
+    for (std::size_t i = 0; i < P.n_owned; ++i) {
+      if (P.kind[i] != Kind::Body) continue;
+      const auto b = static_cast<std::size_t>(P.tag[i]);
+      const auto& bs = scene.bodies[b];
+      const Mat<D> R = body_rotation<D>(bs);
+      const Vec<D> X = to_vec<D>(bs.position);
+      const Vec<D> r = R.transpose() * (P.x[i] - X);
+      const Vec<D> a = state[scene.walls.size() + b].acceleration;
+      for (int k = 0; k < D; ++k)
+        for (int sgn : {-1, 1}) {
+          Vec<D> e = Vec<D>::Zero();
+          e[k] = sgn;
+          if (rigid::inside(body_shapes[b], Vec<D>(r + d0 * e))) continue;
+          const Vec<D> n = R * e;  // outward, world
+          const Vec<D> xf = P.x[i] + 0.5 * d0 * n;
+          const double pf = P.p[i] + rho0 * (gravity - a).dot(xf - P.x[i]);
+          const Vec<D> f = -pf * area * n;
+          const Vec<D> arm = xf - X;
+          for (int c = 0; c < D; ++c) loc[b * (D + nt) + c] += f[c];
+          if constexpr (D == 2) {
+            loc[b * (D + nt) + 2] += arm[0] * f[1] - arm[1] * f[0];
+          } else {
+            const Vec<3> tq = arm.cross(f);
+            for (int c = 0; c < 3; ++c) loc[b * (D + nt) + 3 + c] += tq[c];
+          }
+        }
+    }
+    MPI_Allreduce(loc.data(), glob.data(), static_cast<int>(loc.size()), MPI_DOUBLE, MPI_SUM, comm);
+    body_load = glob;
   }
 
   /// Field u with the owned wall entries from their markers, then refreshed on the ghosts.
@@ -350,8 +402,8 @@ struct Simulation<D>::Impl {
     const bool no_tension = scene.pressure.no_tension;
     const auto kinds = std::span<const Kind>(P.kind);
     const auto tags = std::span<const std::int32_t>(P.tag);
-    const auto walls =
-        extrapolated_pressure_rows<D>(nl, xsp, k, kinds, tags, next, gravity, rho0, no_tension);
+    const auto walls = extrapolated_pressure_rows<D>(nl, xsp, k, kinds, tags, next,
+                                                     scene.walls.size(), gravity, rho0, no_tension);
     std::vector<std::int64_t> row(nall, -1);
     std::int64_t nloc = 0, nsurf = 0;
     for (std::size_t i = 0; i < n; ++i) {
@@ -405,6 +457,7 @@ struct Simulation<D>::Impl {
       P.p[i] = no_tension ? std::max(0.0, pi) : pi;
     }
     halo.gather(P.p);
+    if (!scene.bodies.empty()) body_forces(next);
 
     // Corrector: u = u* - dt / rho0 grad p; x = x_n + dt u.
     PhaseTimer timer(times.corrector, step_events().corrector);
@@ -623,6 +676,24 @@ struct Simulation<D>::Impl {
     std::vector<double> row{t};
     row.insert(row.end(), vals.begin(), vals.end());
     probes_csv.row(row);
+    if (scene.bodies.empty() || body_load.empty()) return;
+    constexpr int nt = D == 2 ? 1 : 3;
+    if (!bodies_csv.is_open()) {
+      std::vector<std::string> cols{"time", "body"};
+      for (const char* c : {"fx", "fy", "fz"}) cols.push_back(c);
+      cols.resize(2 + D);
+      if (D == 2) {
+        cols.push_back("torque");
+      } else {
+        for (const char* c : {"tx", "ty", "tz"}) cols.push_back(c);
+      }
+      bodies_csv = CsvWriter(options.out_dir / "bodies.csv", cols);
+    }
+    for (std::size_t b = 0; b < scene.bodies.size(); ++b) {
+      std::vector<double> r{t, static_cast<double>(b)};
+      for (int c = 0; c < D + nt; ++c) r.push_back(body_load[b * (D + nt) + c]);
+      bodies_csv.row(r);
+    }
   }
 
   void progress_line() {
@@ -854,6 +925,10 @@ ParticleCounts Simulation<D>::counts() const {
 template <int D>
 const PhaseTimes& Simulation<D>::phase_times() const {
   return impl_->times;
+}
+template <int D>
+const std::vector<double>& Simulation<D>::body_loads() const {
+  return impl_->body_load;
 }
 template <int D>
 const BoundaryCounts& Simulation<D>::boundary_counts() const {

@@ -35,6 +35,13 @@ struct MarkerStencil {
   std::vector<Vec<D>> normal;             ///< n (zero where there is no marker)
   std::vector<std::uint8_t> active;       ///< a wall row whose marker is wet (in the fluid)
   std::size_t markers_in_solid = 0;       ///< markers inside another wall (covered: inactive)
+  std::size_t n_walls = 0;  ///< surfaces [0, n_walls) are walls, the rest bodies (state_index)
+
+  /// Index of particle i's wall or body among the surfaces (walls first, then bodies).
+  [[nodiscard]] std::size_t state_index(Kind kind, std::int32_t tag) const {
+    return kind == Kind::Body ? n_walls + static_cast<std::size_t>(tag)
+                              : static_cast<std::size_t>(tag);
+  }
 
   [[nodiscard]] std::size_t n_rows() const { return offsets.size() - 1; }
 
@@ -61,6 +68,7 @@ MarkerStencil<D> build_marker_stencil(std::span<const Vec<D>> x, std::span<const
                                       double reach, MarkerInterpolation interp,
                                       double min_wetness = 0.5) {
   MarkerStencil<D> st;
+  st.n_walls = walls.shapes.size();
   st.offsets.reserve(n_owned + 1);
   st.marker.assign(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(n_owned));
   st.normal.assign(n_owned, Vec<D>::Zero());
@@ -82,12 +90,13 @@ MarkerStencil<D> build_marker_stencil(std::span<const Vec<D>> x, std::span<const
   std::vector<std::uint32_t> near;
   std::vector<double> w;
   for (std::size_t i = 0; i < n_owned; ++i) {
-    if (kind[i] != Kind::Fluid && tag[i] >= 0 &&
-        static_cast<std::size_t>(tag[i]) < walls.shapes.size()) {
+    // Walls' tags index walls.shapes, bodies' tags walls.bodies.
+    const std::size_t surface = st.state_index(kind[i], tag[i]);
+    if (kind[i] != Kind::Fluid && tag[i] >= 0 && surface < walls.size()) {
       // The nearest surface point whose marker is wet (a box's face towards the fluid).
       bool found = false;
       double wet = 0.0;
-      for (const auto& sp : walls.surface_candidates(static_cast<std::size_t>(tag[i]), x[i], eps)) {
+      for (const auto& sp : walls.surface_candidates(surface, x[i], eps)) {
         if ((sp.point - x[i]).norm() >= reach) break;
         const Vec<D> xm = 2.0 * sp.point - x[i];
         near.clear();
@@ -113,7 +122,8 @@ MarkerStencil<D> build_marker_stencil(std::span<const Vec<D>> x, std::span<const
         // A marker inside another wall (a tank's floor under a gate or a pier) is covered: no
         // fluid reaches that wall particle, its stencil would only catch fluid at the other
         // wall's edges.
-        const bool covered = walls.solid_at(xm, eps) >= 0;
+        const int in = walls.solid_at(xm, eps);
+        const bool covered = in >= 0 && static_cast<std::size_t>(in) != surface;
         if (covered) ++st.markers_in_solid;
         if (!covered && !near.empty() && wet >= min_wetness) {
           // Moment matrix of the linear basis (1, (x_j - x_m) / h); its weights reproduce
@@ -174,7 +184,7 @@ void apply_marker_velocity(const MarkerStencil<D>& st, std::span<const Kind> kin
   std::vector<Vec<D>> out(st.n_rows());
   for (std::size_t i = 0; i < st.n_rows(); ++i) {
     if (kind[i] == Kind::Fluid) continue;
-    const auto& ws = state[static_cast<std::size_t>(tag[i])];
+    const auto& ws = state[st.state_index(kind[i], tag[i])];
     if (!st.active[i]) {
       out[i] = ws.velocity;
       continue;

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <span>
 #include <utility>
@@ -140,33 +141,59 @@ struct WallShape {
   }
 };
 
-/// The walls of a scene, indexed by the tag of their particles.
+/// A rigid body's surface for the markers: its geometry in its own frame (given as functions, so
+/// that this module does not depend on the rigid-body one) and its pose x = X + R r.
+template <int D>
+struct BodySurface {
+  /// Nearest surface point and outward normal in the body frame.
+  std::function<SurfacePoint<D>(const Vec<D>&)> nearest;
+  /// Strictly inside by more than eps, body frame.
+  std::function<bool(const Vec<D>&, double)> inside;
+  Vec<D> centre = Vec<D>::Zero();
+  Mat<D> rotation = Mat<D>::Identity();
+
+  [[nodiscard]] bool inside_solid(const Vec<D>& x, double eps = 0.0) const {
+    return inside(rotation.transpose() * (x - centre), eps);
+  }
+  [[nodiscard]] std::vector<SurfacePoint<D>> surface_candidates(const Vec<D>& x) const {
+    const SurfacePoint<D> b = nearest(rotation.transpose() * (x - centre));
+    return {SurfacePoint<D>{centre + rotation * b.point, rotation * b.normal}};
+  }
+};
+
+/// The walls of a scene, indexed by the tag of their particles, and the rigid bodies' surfaces,
+/// indexed by the tag of theirs.
 template <int D>
 struct WallSet {
   std::vector<WallShape<D>> shapes;
+  std::vector<BodySurface<D>> bodies;
 
-  /// Index of a wall whose solid holds x (by more than eps), -1 if none.
+  /// Index of a wall whose solid holds x (by more than eps), -1 if none; bodies count from
+  /// shapes.size().
   [[nodiscard]] int solid_at(const Vec<D>& x, double eps = 0.0) const {
     for (std::size_t w = 0; w < shapes.size(); ++w)
       if (shapes[w].inside_solid(x, eps)) return static_cast<int>(w);
+    for (std::size_t b = 0; b < bodies.size(); ++b)
+      if (bodies[b].inside_solid(x, eps)) return static_cast<int>(shapes.size() + b);
     return -1;
   }
 
   /// Candidate surface points of a particle of wall w at x whose mirror does not fall inside
   /// another wall's solid (all of them if every mirror does), nearest first.
+  /// Index `w` counts walls first, then bodies (as solid_at).
   [[nodiscard]] std::vector<SurfacePoint<D>> surface_candidates(std::size_t w, const Vec<D>& x,
                                                                 double eps) const {
-    auto all = shapes[w].surface_candidates(x);
+    auto all = w < shapes.size() ? shapes[w].surface_candidates(x)
+                                 : bodies[w - shapes.size()].surface_candidates(x);
     std::vector<SurfacePoint<D>> ok;
     for (const auto& s : all) {
       const Vec<D> m = 2.0 * s.point - x;
-      bool free = true;
-      for (std::size_t o = 0; o < shapes.size() && free; ++o)
-        if (o != w && shapes[o].inside_solid(m, eps)) free = false;
-      if (free) ok.push_back(s);
+      const int in = solid_at(m, eps);
+      if (in < 0 || static_cast<std::size_t>(in) == w) ok.push_back(s);
     }
     return ok.empty() ? all : ok;
   }
+  [[nodiscard]] std::size_t size() const { return shapes.size() + bodies.size(); }
 };
 
 }  // namespace sisph

@@ -19,8 +19,8 @@ namespace sisph {
 template <int D, class K>
 WallRows extrapolated_pressure_rows(const NeighbourList& nl, std::span<const Vec<D>> x, const K& k,
                                     std::span<const Kind> kind, std::span<const std::int32_t> tag,
-                                    std::span<const WallState<D>> state, const Vec<D>& gravity,
-                                    double rho0, bool no_tension) {
+                                    std::span<const WallState<D>> state, std::size_t n_walls,
+                                    const Vec<D>& gravity, double rho0, bool no_tension) {
   WallRows rows;
   const std::size_t n = nl.n_rows();
   rows.scale.assign(n, 0.0);
@@ -45,7 +45,9 @@ WallRows extrapolated_pressure_rows(const NeighbourList& nl, std::span<const Vec
       }
       if (sum > 0.0) {
         for (auto e = first; e < rows.weight.size(); ++e) rows.weight[e] /= sum;
-        const Vec<D> a = state[static_cast<std::size_t>(tag[i])].acceleration;
+        const std::size_t si = kind[i] == Kind::Body ? n_walls + static_cast<std::size_t>(tag[i])
+                                                     : static_cast<std::size_t>(tag[i]);
+        const Vec<D> a = state[si].acceleration;
         // Without tension a wall pushes but never pulls: above the fluid (its weight pointing
         // away from the wall) the hydrostatic term would make the wall's pressure lower.
         const double hydro = rho0 * (gravity - a).dot(moment) / sum;

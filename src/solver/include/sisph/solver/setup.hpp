@@ -8,6 +8,7 @@
 #include <cstdint>
 
 #include "sisph/core/particles.hpp"
+#include "sisph/rigid/shape.hpp"
 #include "sisph/solver/scene.hpp"
 
 namespace sisph {
@@ -19,6 +20,17 @@ Particles<D> generate_particles(MPI_Comm comm, const Scene& scene);
 /// particles), periodic axes from the domain.
 template <int D>
 WallSet<D> wall_set(const Scene& scene);
+
+/// A body's geometry in its shape frame (src/rigid) and its initial rotation (shape to world).
+template <int D>
+rigid::Shape<D> body_shape(const BodySpec& b);
+template <int D>
+Mat<D> body_rotation(const BodySpec& b);
+/// A world point in a body's shape frame at its initial pose.
+template <int D>
+Vec<D> body_frame(const BodySpec& b, const Vec<D>& x) {
+  return body_rotation<D>(b).transpose() * (x - to_vec<D>(b.position));
+}
 
 /// Global particle counts per kind, as generate_particles would make them (collective).
 struct ParticleCounts {

@@ -67,6 +67,9 @@ class Simulation {
   [[nodiscard]] ParticleCounts counts() const;
   [[nodiscard]] const PhaseTimes& phase_times() const;
   [[nodiscard]] const BoundaryCounts& boundary_counts() const;
+  /// Hydrodynamic load of each body at the last step: force (D components), then torque about its
+  /// reference point (1 in 2D, 3 in 3D), reduced over all ranks.
+  [[nodiscard]] const std::vector<double>& body_loads() const;
   /// PPE iterations of every step so far.
   [[nodiscard]] const std::vector<int>& ppe_iterations() const;
   /// The KSP and PC types of the last solve.

@@ -1,0 +1,22 @@
+# WIP (branch bodies-coupling): a fixed box (0.1 m x 0.05 m) submerged in the 2D still-water tank;
+# buoyancy rho g V = 49.05 N/m. Measured: the vertical force is 48.8-49.3 N/m from 0.2 to 0.8 s,
+# but the tank breaks up after about 1.2 s (a particle leaves through the floor at 1.6 s).
+name: fixed_box_2d
+dimension: 2
+domain: {min: [-0.05, -0.05], max: [0.45, 0.6]}
+fluid: {density: 1000, viscosity: 1.0e-6, gravity: [0, -9.81]}
+particles: {spacing: 0.01}
+time: {end: 2.0, dt: 5.0e-4}
+pressure: {alpha: 0.01, no_tension: false, gradient_correction: true, rtol: 1.0e-8}
+output: {interval: 0.5, progress_every: 1000}
+geometry:
+  fluid:
+    - {min: [0, 0], max: [0.4, 0.4]}
+  walls:
+    - {type: tank, min: [0, 0], max: [0.4, 0.5], layers: 3}
+bodies:
+  - name: box
+    shape: {type: box, size: [0.1, 0.05]}
+    density: 2000
+    position: [0.2, 0.2]
+    motion: fixed
