@@ -1,6 +1,8 @@
 # WIP (branch bodies-coupling): a fixed box (0.1 m x 0.05 m) submerged in the 2D still-water tank;
 # buoyancy rho g V = 49.05 N/m. Measured: the vertical force is 48.8-49.3 N/m from 0.2 to 0.8 s,
-# but the tank breaks up after about 1.2 s (a particle leaves through the floor at 1.6 s).
+# but the tank breaks up after about 1.2 s (a particle leaves through the floor at 1.6 s). The same
+# tank without the box holds to 2 s at 2 ranks: the motion starts under the box's bottom-left
+# corner (0.16-0.18, 0.15-0.17) from 0.4 s and grows (0.08 m/s at 0.6 s, 0.46 m/s at 1.4 s).
 name: fixed_box_2d
 dimension: 2
 domain: {min: [-0.05, -0.05], max: [0.45, 0.6]}
