@@ -3,6 +3,8 @@
 # but the tank breaks up after about 1.2 s (a particle leaves through the floor at 1.6 s). The same
 # tank without the box holds to 2 s at 2 ranks: the motion starts under the box's bottom-left
 # corner (0.16-0.18, 0.15-0.17) from 0.4 s and grows (0.08 m/s at 0.6 s, 0.46 m/s at 1.4 s).
+# Variants at 1 rank, time of the stop: body slip 1: 1.84 s; Shepard markers: 1.89 s; no wall
+# repulsion: 1.24 s (PPE diverges); no gradient correction: 0.23 s. None cures it.
 name: fixed_box_2d
 dimension: 2
 domain: {min: [-0.05, -0.05], max: [0.45, 0.6]}
