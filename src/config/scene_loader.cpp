@@ -82,6 +82,9 @@ constexpr auto kSchema = std::to_array<SchemaEntry>({
     {"boundary", Shape::Map},
     {"boundary.interpolation", Shape::Scalar},
     {"boundary.repulsion", Shape::Scalar},
+    {"coupling", Shape::Map},
+    {"coupling.tolerance", Shape::Scalar},
+    {"coupling.max_iterations", Shape::Scalar},
     {"output", Shape::Map},
     {"output.interval", Shape::Scalar},
     {"output.particles", Shape::Scalar},
@@ -764,6 +767,14 @@ void read_boundary(const Reader& r, const MapView& root, Scene& s) {
   s.boundary.repulsion = m->boolean("repulsion", true);
 }
 
+void read_coupling(const Reader& r, const MapView& root, Scene& s) {
+  s.coupling = CouplingParams{};
+  const auto m = section(r, root, "coupling");
+  if (!m) return;
+  s.coupling.tolerance = m->number("tolerance", s.coupling.tolerance, kPositive);
+  s.coupling.max_iterations = m->integer("max_iterations", s.coupling.max_iterations, 1);
+}
+
 /// A wall's prescribed motion (boundary/wall_motion.hpp); the free fall defaults to |g| against
 /// gravity.
 WallMotion read_motion(const Reader& r, const MapView& wall, const Scene& s) {
@@ -1099,6 +1110,7 @@ Scene build_scene(const Reader& r, const Item& root_item, const std::string& sou
   read_pressure(r, root, s);
   read_shifting(r, root, s);
   read_boundary(r, root, s);
+  read_coupling(r, root, s);
   read_output(r, root, s);
   read_geometry(r, root, s);
   read_bodies(r, root, s);
@@ -1392,6 +1404,9 @@ std::string scene_to_yaml(const Scene& s) {
   o << "boundary:\n";
   o << "  interpolation: " << name_of(kInterpolations, s.boundary.interpolation) << "\n";
   o << "  repulsion: " << yes_no(s.boundary.repulsion) << "\n";
+  o << "coupling:\n";
+  o << "  tolerance: " << fmt(s.coupling.tolerance) << "\n";
+  o << "  max_iterations: " << s.coupling.max_iterations << "\n";
   o << "output:\n";
   o << "  interval: " << fmt(s.output.interval) << "\n";
   o << "  particles: " << yes_no(s.output.particles) << "\n";

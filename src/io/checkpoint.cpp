@@ -242,7 +242,8 @@ std::string capture(F&& f) {
 template <int D>
 void write_checkpoint(MPI_Comm comm, const std::filesystem::path& path,
                       const CheckpointHeader& header, Particles<D>& particles,
-                      const std::vector<char>& partition, const std::vector<int>& ppe_iterations) {
+                      const std::vector<char>& partition, const std::vector<int>& ppe_iterations,
+                      const std::vector<double>& body_state) {
   const int rank = comm_rank(comm), size = comm_size(comm);
   const std::filesystem::path tmp = path.string() + ".tmp";
   const auto nlocal = static_cast<std::int64_t>(particles.n_owned);
@@ -279,6 +280,9 @@ void write_checkpoint(MPI_Comm comm, const std::filesystem::path& path,
       const auto nits = static_cast<std::int64_t>(ppe_iterations.size());
       write_rows(file.get(), "ppe_iterations", H5T_NATIVE_INT32, ppe_iterations.data(), nits, 0,
                  rank == 0 ? nits : 0, 1, dxpl.get());
+      const auto nbody = static_cast<std::int64_t>(body_state.size());
+      write_rows(file.get(), "bodies", H5T_NATIVE_DOUBLE, body_state.data(), nbody, 0,
+                 rank == 0 ? nbody : 0, 1, dxpl.get());
       write_header(file.get(), header, index);
     }
     test_kill_hook(comm);
@@ -366,16 +370,19 @@ CheckpointState<D> read_checkpoint(MPI_Comm comm, const std::filesystem::path& p
         read_rows(file.get(), path, "partition", H5T_NATIVE_UINT8, st.partition.data(), poff,
                   static_cast<std::int64_t>(st.partition.size()), 1, dxpl.get());
       }
-      {
-        Id dset(H5Dopen2(file.get(), "ppe_iterations", H5P_DEFAULT), H5Dclose,
-                "missing dataset ppe_iterations of checkpoint " + path.string());
-        Id space(H5Dget_space(dset.get()), H5Sclose, "ppe_iterations");
+      // The series every rank reads whole (written by rank 0).
+      auto read_series = [&](const char* name, hid_t type, auto& out) {
+        Id dset(H5Dopen2(file.get(), name, H5P_DEFAULT), H5Dclose,
+                std::string("missing dataset ") + name + " of checkpoint " + path.string());
+        Id space(H5Dget_space(dset.get()), H5Sclose, name);
         hsize_t n = 0;
         H5Sget_simple_extent_dims(space.get(), &n, nullptr);
-        st.ppe_iterations.resize(n);
-        read_rows(file.get(), path, "ppe_iterations", H5T_NATIVE_INT32, st.ppe_iterations.data(), 0,
-                  static_cast<std::int64_t>(n), 1, dxpl.get());
-      }
+        out.resize(n);
+        read_rows(file.get(), path, name, type, out.data(), 0, static_cast<std::int64_t>(n), 1,
+                  dxpl.get());
+      };
+      read_series("ppe_iterations", H5T_NATIVE_INT32, st.ppe_iterations);
+      read_series("bodies", H5T_NATIVE_DOUBLE, st.body_state);
       file.close("cannot close checkpoint " + path.string());
     } catch (const InputError&) {
       input_error = true;
@@ -417,9 +424,11 @@ CheckpointHeader read_checkpoint_header(const std::filesystem::path& path) {
 }
 
 template void write_checkpoint<2>(MPI_Comm, const std::filesystem::path&, const CheckpointHeader&,
-                                  Particles<2>&, const std::vector<char>&, const std::vector<int>&);
+                                  Particles<2>&, const std::vector<char>&, const std::vector<int>&,
+                                  const std::vector<double>&);
 template void write_checkpoint<3>(MPI_Comm, const std::filesystem::path&, const CheckpointHeader&,
-                                  Particles<3>&, const std::vector<char>&, const std::vector<int>&);
+                                  Particles<3>&, const std::vector<char>&, const std::vector<int>&,
+                                  const std::vector<double>&);
 template CheckpointState<2> read_checkpoint<2>(MPI_Comm, const std::filesystem::path&);
 template CheckpointState<3> read_checkpoint<3>(MPI_Comm, const std::filesystem::path&);
 

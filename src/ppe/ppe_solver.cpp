@@ -58,6 +58,9 @@ struct PpeSolver::Impl {
   PetscInt n_global = -1;
   bool last_symmetric = false;
   bool last_singular = false;
+  /// KSPSolve on b from the guess in x with the operator and preconditioner in place; the
+  /// solution goes to xsol.
+  void run_ksp(SolveStats& st, std::span<double> xsol);
   bool configured = false;
 
   ~Impl() {
@@ -116,6 +119,72 @@ std::string fmt_g(double v) {
   return b;
 }
 }  // namespace
+
+/// KSPSolve of the last operator on m.b from the initial guess m.x; the solution goes to xsol.
+/// Fills the iteration count, residual, reason, types and solve time of st; throws RunError when
+/// KSP failed.
+void PpeSolver::Impl::run_ksp(SolveStats& st, std::span<double> xsol) {
+  auto& m = *this;
+  const auto n = static_cast<PetscInt>(xsol.size());
+  const double t2 = MPI_Wtime();
+  PetscLogEventBegin(events().solve, 0, 0, 0, 0);
+  check(KSPSolve(m.ksp, m.b, m.x), "KSPSolve");
+  PetscLogEventEnd(events().solve, 0, 0, 0, 0);
+  st.solve_seconds = MPI_Wtime() - t2;
+
+  PetscInt its = 0;
+  check(KSPGetIterationNumber(m.ksp, &its), "KSPGetIterationNumber");
+  PetscReal rn = 0;
+  check(KSPGetResidualNorm(m.ksp, &rn), "KSPGetResidualNorm");
+  KSPConvergedReason reason;
+  check(KSPGetConvergedReason(m.ksp, &reason), "KSPGetConvergedReason");
+  KSPType kt = nullptr;
+  check(KSPGetType(m.ksp, &kt), "KSPGetType");
+  PC pc = nullptr;
+  check(KSPGetPC(m.ksp, &pc), "KSPGetPC");
+  PCType pt = nullptr;
+  check(PCGetType(pc, &pt), "PCGetType");
+  st.iterations = static_cast<int>(its);
+  st.residual_norm = static_cast<double>(rn);
+  st.reason = static_cast<int>(reason);
+  st.ksp_type = kt ? kt : "";
+  st.pc_type = pt ? pt : "";
+
+  const PetscScalar* ra = nullptr;
+  check(VecGetArrayRead(m.x, &ra), "VecGetArrayRead");
+  for (PetscInt i = 0; i < n; ++i) xsol[static_cast<std::size_t>(i)] = ra[i];
+  check(VecRestoreArrayRead(m.x, &ra), "VecRestoreArrayRead");
+  // GMRES and BiCGStab report a breakdown when the residual vanishes exactly (a zero right-hand
+  // side): that is convergence.
+  PetscReal bnorm = 0;  // only needed when KSP failed (the reason is the same on every rank)
+  if (reason < 0) check(VecNorm(m.b, NORM_2, &bnorm), "VecNorm");
+  if (reason == KSP_DIVERGED_BREAKDOWN && rn <= std::max(m.params.rtol * bnorm, m.params.atol))
+    st.reason = static_cast<int>(KSP_CONVERGED_ATOL);
+  else if (reason < 0)
+    throw RunError("PPE did not converge: KSP reason " + std::to_string(static_cast<int>(reason)) +
+                   " (" + KSPConvergedReasons[reason] + ") after " + std::to_string(its) +
+                   " iterations, residual norm " + fmt_g(rn) + " (right-hand side norm " +
+                   fmt_g(bnorm) + ")");
+}
+
+SolveStats PpeSolver::solve_again(std::span<const double> rhs, std::span<double> xsol) {
+  auto& m = *impl_;
+  if (!m.A || static_cast<PetscInt>(rhs.size()) != m.n_local ||
+      static_cast<PetscInt>(xsol.size()) != m.n_local)
+    throw RunError("PPE: solve_again without a matching previous solve");
+  SolveStats st;
+  const double t0 = MPI_Wtime();
+  PetscScalar* a = nullptr;
+  check(VecGetArray(m.b, &a), "VecGetArray");
+  for (std::size_t i = 0; i < rhs.size(); ++i) a[i] = rhs[i];
+  check(VecRestoreArray(m.b, &a), "VecRestoreArray");
+  check(VecGetArray(m.x, &a), "VecGetArray");
+  for (std::size_t i = 0; i < xsol.size(); ++i) a[i] = xsol[i];
+  check(VecRestoreArray(m.x, &a), "VecRestoreArray");
+  st.assembly_seconds = MPI_Wtime() - t0;
+  m.run_ksp(st, xsol);
+  return st;
+}
 
 SolveStats PpeSolver::solve(const LinearSystem& sys, std::span<double> xsol) {
   auto& m = *impl_;
@@ -201,44 +270,7 @@ SolveStats PpeSolver::solve(const LinearSystem& sys, std::span<double> xsol) {
   double t2 = MPI_Wtime();
   st.setup_seconds = t2 - t1;
 
-  PetscLogEventBegin(events().solve, 0, 0, 0, 0);
-  check(KSPSolve(m.ksp, m.b, m.x), "KSPSolve");
-  PetscLogEventEnd(events().solve, 0, 0, 0, 0);
-  st.solve_seconds = MPI_Wtime() - t2;
-
-  PetscInt its = 0;
-  check(KSPGetIterationNumber(m.ksp, &its), "KSPGetIterationNumber");
-  PetscReal rn = 0;
-  check(KSPGetResidualNorm(m.ksp, &rn), "KSPGetResidualNorm");
-  KSPConvergedReason reason;
-  check(KSPGetConvergedReason(m.ksp, &reason), "KSPGetConvergedReason");
-  KSPType kt = nullptr;
-  check(KSPGetType(m.ksp, &kt), "KSPGetType");
-  PC pc = nullptr;
-  check(KSPGetPC(m.ksp, &pc), "KSPGetPC");
-  PCType pt = nullptr;
-  check(PCGetType(pc, &pt), "PCGetType");
-  st.iterations = static_cast<int>(its);
-  st.residual_norm = static_cast<double>(rn);
-  st.reason = static_cast<int>(reason);
-  st.ksp_type = kt ? kt : "";
-  st.pc_type = pt ? pt : "";
-
-  const PetscScalar* ra = nullptr;
-  check(VecGetArrayRead(m.x, &ra), "VecGetArrayRead");
-  for (PetscInt i = 0; i < n; ++i) xsol[static_cast<std::size_t>(i)] = ra[i];
-  check(VecRestoreArrayRead(m.x, &ra), "VecRestoreArrayRead");
-  // GMRES and BiCGStab report a breakdown when the residual vanishes exactly (a zero right-hand
-  // side): that is convergence.
-  PetscReal bnorm = 0;  // only needed when KSP failed (the reason is the same on every rank)
-  if (reason < 0) check(VecNorm(m.b, NORM_2, &bnorm), "VecNorm");
-  if (reason == KSP_DIVERGED_BREAKDOWN && rn <= std::max(m.params.rtol * bnorm, m.params.atol))
-    st.reason = static_cast<int>(KSP_CONVERGED_ATOL);
-  else if (reason < 0)
-    throw RunError("PPE did not converge: KSP reason " + std::to_string(static_cast<int>(reason)) +
-                   " (" + KSPConvergedReasons[reason] + ") after " + std::to_string(its) +
-                   " iterations, residual norm " + fmt_g(rn) + " (right-hand side norm " +
-                   fmt_g(bnorm) + ")");
+  m.run_ksp(st, xsol);
   return st;
 }
 

@@ -96,17 +96,19 @@ Particles<D> generate_particles(MPI_Comm comm, const Scene& scene) {
                    });
     }
   }
-  // Bodies: their particles on a lattice in the shape frame, placed by the initial pose.
+  // Bodies: their particles on a lattice in the shape frame, placed by the initial pose; each
+  // keeps its body-frame position (relative to the centre of mass).
   for (std::size_t b = 0; b < scene.bodies.size(); ++b) {
     const auto& bs = scene.bodies[b];
+    const auto body = make_body<D>(bs);
     const auto pts = rigid::body_particles(body_shapes[b], d0, bs.layers);
     const auto n = static_cast<std::int64_t>(pts.size());
     const std::int64_t first = n * rank / size, last = n * (rank + 1) / size;
-    const Mat<D> R = body_rotation<D>(bs);
-    const Vec<D> X = to_vec<D>(bs.position), V = to_vec<D>(bs.velocity);
-    for (std::int64_t i = first; i < last; ++i)
-      out.push_back(X + R * pts[static_cast<std::size_t>(i)], V, 0.0, base + i, Kind::Body,
-                    static_cast<std::int32_t>(b));
+    for (std::int64_t i = first; i < last; ++i) {
+      const Vec<D> r = pts[static_cast<std::size_t>(i)] - body.com_offset();
+      out.push_back(body.position_of(r), body.velocity_of(r), 0.0, base + i, Kind::Body,
+                    static_cast<std::int32_t>(b), r);
+    }
     base += n;
   }
   out.n_owned = out.size();
@@ -143,6 +145,49 @@ Mat<D> body_rotation(const BodySpec& b) {
 }
 
 template <int D>
+rigid::RigidBody<D> make_body(const BodySpec& b) {
+  const auto shape = body_shape<D>(b);
+  rigid::Dofs<D> dofs = rigid::Dofs<D>::all_free();
+  if (b.motion == BodySpec::Motion::Fixed) dofs = rigid::Dofs<D>::all_fixed();
+  if constexpr (D == 3)
+    if (b.motion == BodySpec::Motion::Planar) dofs = rigid::planar_xz();
+  auto body = b.density > 0.0 ? rigid::RigidBody<D>(shape, rigid::Density{b.density}, dofs)
+                              : rigid::RigidBody<D>(shape, rigid::TotalMass{b.mass}, dofs);
+  const Mat<D> R = body_rotation<D>(b);
+  rigid::Orientation<D> q;
+  if constexpr (D == 2) {
+    q = b.angle;
+  } else {
+    q = Eigen::Quaterniond(R);
+  }
+  body.set_pose(to_vec<D>(b.position) + R * body.com_offset(), q);
+  rigid::AngularVec<D> w;
+  if constexpr (D == 2) {
+    w = b.angular_velocity[2];
+  } else {
+    w = to_vec<3>(b.angular_velocity);
+  }
+  body.set_velocity(to_vec<D>(b.velocity), w);
+  return body;
+}
+
+template <int D>
+BodySurface<D> body_surface(const rigid::RigidBody<D>& body, const Vec<D>& X, const Mat<D>& R) {
+  const auto& shape = body.shape();
+  BodySurface<D> bs;
+  bs.nearest = [shape](const Vec<D>& r) {
+    const auto q = rigid::nearest_surface(shape, r);
+    return SurfacePoint<D>{q.point, q.normal};
+  };
+  bs.inside = [shape](const Vec<D>& r, double e) {
+    return rigid::inside(shape, r) && rigid::nearest_surface(shape, r).distance < -e;
+  };
+  bs.centre = X;
+  bs.rotation = R;
+  return bs;
+}
+
+template <int D>
 WallSet<D> wall_set(const Scene& scene) {
   WallSet<D> set;
   for (const auto& w : scene.walls) {
@@ -156,18 +201,8 @@ WallSet<D> wall_set(const Scene& scene) {
     set.shapes.push_back(s);
   }
   for (const auto& b : scene.bodies) {
-    const auto shape = body_shape<D>(b);
-    BodySurface<D> bs;
-    bs.nearest = [shape](const Vec<D>& r) {
-      const auto q = rigid::nearest_surface(shape, r);
-      return SurfacePoint<D>{q.point, q.normal};
-    };
-    bs.inside = [shape](const Vec<D>& r, double e) {
-      return rigid::inside(shape, r) && rigid::nearest_surface(shape, r).distance < -e;
-    };
-    bs.centre = to_vec<D>(b.position);
-    bs.rotation = body_rotation<D>(b);
-    set.bodies.push_back(bs);
+    const auto body = make_body<D>(b);
+    set.bodies.push_back(body_surface<D>(body, body.state().position, body.rotation()));
   }
   return set;
 }
@@ -185,6 +220,10 @@ template Particles<3> generate_particles<3>(MPI_Comm, const Scene&);
 template rigid::Shape<2> body_shape<2>(const BodySpec&);
 template rigid::Shape<3> body_shape<3>(const BodySpec&);
 template Mat<2> body_rotation<2>(const BodySpec&);
+template rigid::RigidBody<2> make_body<2>(const BodySpec&);
+template rigid::RigidBody<3> make_body<3>(const BodySpec&);
+template BodySurface<2> body_surface<2>(const rigid::RigidBody<2>&, const Vec<2>&, const Mat<2>&);
+template BodySurface<3> body_surface<3>(const rigid::RigidBody<3>&, const Vec<3>&, const Mat<3>&);
 template Mat<3> body_rotation<3>(const BodySpec&);
 template WallSet<2> wall_set<2>(const Scene&);
 template WallSet<3> wall_set<3>(const Scene&);

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <numbers>
 #include <numeric>
 #include <sstream>
 
@@ -24,7 +25,7 @@
 #include "sisph/neighbours/neighbour_list.hpp"
 #include "sisph/ppe/ppe_assembly.hpp"
 #include "sisph/ppe/ppe_solver.hpp"
-#include "sisph/rigid/shape.hpp"
+#include "sisph/solver/body_coupling.hpp"
 #include "sisph/sph/operators.hpp"
 
 #ifndef SISPH_VERSION
@@ -57,8 +58,8 @@ class PhaseTimer {
 };
 
 struct StepEvents {
-  PetscLogEvent neighbours = 0, halo = 0, predictor = 0, ppe_rows = 0, corrector = 0, probes = 0,
-                output = 0;
+  PetscLogEvent neighbours = 0, halo = 0, predictor = 0, ppe_rows = 0, corrector = 0, bodies = 0,
+                probes = 0, output = 0;
   StepEvents() {
     PetscClassId cls = 0;
     PetscClassIdRegister("sisph step", &cls);
@@ -67,6 +68,7 @@ struct StepEvents {
     PetscLogEventRegister("Predictor", cls, &predictor);
     PetscLogEventRegister("PPE rows", cls, &ppe_rows);
     PetscLogEventRegister("Corrector", cls, &corrector);
+    PetscLogEventRegister("Bodies", cls, &bodies);
     PetscLogEventRegister("Probes", cls, &probes);
     PetscLogEventRegister("Output", cls, &output);
   }
@@ -117,9 +119,8 @@ struct Simulation<D>::Impl {
   double repulsion_strength;                 ///< D of the wall repulsion [m^2/s^2]
   double marker_reach;                       ///< wall particles deeper than this have no marker
   WallSet<D> walls0;                         ///< wall geometry at t = 0 (indexed by particle tag)
-  std::vector<rigid::Shape<D>> body_shapes;  ///< shape frame
-  std::vector<double> body_load;  ///< per body: force (D), then torque (1 in 2D, 3 in 3D)
-  MarkerStencil<D> markers;       ///< virtual markers of this step (built with the neighbour list)
+  BodyCoupling<D> coupling;                  ///< the rigid bodies (the same on every rank)
+  MarkerStencil<D> markers;  ///< virtual markers of this step (built with the neighbour list)
   BoundaryCounts boundary_counts;
   Vec<D> gravity;
   Particles<D> P;
@@ -152,6 +153,7 @@ struct Simulation<D>::Impl {
         options(std::move(o)),
         domain(c, s.domain),
         kernel(make_kernel<D>(s.particles.kernel, s.particles.h_factor * s.particles.spacing)),
+        coupling(s, to_vec<D>(s.fluid.gravity), s.fluid.density, s.particles.spacing),
         ppe(c, s.pressure.solver) {
     rank = comm_rank(comm);
     nranks = comm_size(comm);
@@ -174,12 +176,6 @@ struct Simulation<D>::Impl {
     repulsion_strength = 2.0 * gravity.norm() * height;
     marker_reach = support;
     walls0 = wall_set<D>(scene);
-    for (const auto& b : scene.bodies) {
-      if (b.motion != BodySpec::Motion::Fixed)
-        throw InputError("body '" + b.name +
-                         "': only fixed bodies are coupled to the fluid so far (motion: fixed)");
-      body_shapes.push_back(body_shape<D>(b));
-    }
     if (checkpoint.empty())
       P = generate_particles<D>(comm, scene);
     else
@@ -221,65 +217,37 @@ struct Simulation<D>::Impl {
     WallSet<D> w = walls0;
     for (std::size_t i = 0; i < w.shapes.size(); ++i)
       w.shapes[i] = w.shapes[i].translated(to_vec<D>(scene.walls[i].motion.at(tt).displacement));
+    // Bodies at their current pose (tt is the time of the bodies' state).
+    for (std::size_t b = 0; b < w.bodies.size(); ++b) {
+      w.bodies[b].centre = coupling.body(b).state().position;
+      w.bodies[b].rotation = coupling.body(b).rotation();
+    }
     return w;
   }
 
-  /// Velocity, acceleration and slip of every wall, then of every body, at time tt.
-  [[nodiscard]] std::vector<WallState<D>> wall_states(double tt) const {
-    std::vector<WallState<D>> st;
-    for (const auto& w : scene.walls) {
-      const auto m = w.motion.at(tt);
-      st.push_back({to_vec<D>(m.velocity), to_vec<D>(m.acceleration), w.slip});
+  /// Velocity, acceleration and slip of every wall and body particle among x: walls by their
+  /// motion at time tt, bodies at the start of the step (`next` false) or at its end on trial.
+  [[nodiscard]] SurfaceMotion<D> surface_motion(double tt, std::span<const Vec<D>> x,
+                                                bool next) const {
+    SurfaceMotion<D> m;
+    m.resize(x.size());
+    std::vector<WallMotion::State> wall;
+    for (const auto& w : scene.walls) wall.push_back(w.motion.at(tt));
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      if (P.kind[i] != Kind::Wall) continue;
+      const auto w = static_cast<std::size_t>(P.tag[i]);
+      m.velocity[i] = to_vec<D>(wall[w].velocity);
+      m.acceleration[i] = to_vec<D>(wall[w].acceleration);
+      m.slip[i] = scene.walls[w].slip;
     }
-    for (const auto& b : scene.bodies) st.push_back({Vec<D>::Zero(), Vec<D>::Zero(), b.slip});
-    return st;
-  }
-
-  /// Hydrodynamic force and torque (about the body's reference point) on every body, summed over
-  /// the exposed lattice faces of its particles: a body particle whose neighbour site r +- d0 e_k
-  /// (shape frame) lies outside the body carries that face, of area d0^(D-1), with the pressure
-  /// carried to the face centre along the hydrostatic gradient, p_f = p_w + rho0 (g - A) .
-  /// (x_f - x_w). One reduction for all bodies.
-  void body_forces(std::span<const WallState<D>> state) {
-    constexpr int nt = D == 2 ? 1 : 3;
-    const std::size_t nb = scene.bodies.size();
-    std::vector<double> loc(nb * (D + nt), 0.0), glob(loc.size(), 0.0);
-    const double area = std::pow(d0, D - 1);
-    for (std::size_t i = 0; i < P.n_owned; ++i) {
-      if (P.kind[i] != Kind::Body) continue;
-      const auto b = static_cast<std::size_t>(P.tag[i]);
-      const auto& bs = scene.bodies[b];
-      const Mat<D> R = body_rotation<D>(bs);
-      const Vec<D> X = to_vec<D>(bs.position);
-      const Vec<D> r = R.transpose() * (P.x[i] - X);
-      const Vec<D> a = state[scene.walls.size() + b].acceleration;
-      for (int k = 0; k < D; ++k)
-        for (int sgn : {-1, 1}) {
-          Vec<D> e = Vec<D>::Zero();
-          e[k] = sgn;
-          if (rigid::inside(body_shapes[b], Vec<D>(r + d0 * e))) continue;
-          const Vec<D> n = R * e;  // outward, world
-          const Vec<D> xf = P.x[i] + 0.5 * d0 * n;
-          const double pf = P.p[i] + rho0 * (gravity - a).dot(xf - P.x[i]);
-          const Vec<D> f = -pf * area * n;
-          const Vec<D> arm = xf - X;
-          for (int c = 0; c < D; ++c) loc[b * (D + nt) + c] += f[c];
-          if constexpr (D == 2) {
-            loc[b * (D + nt) + 2] += arm[0] * f[1] - arm[1] * f[0];
-          } else {
-            const Vec<3> tq = arm.cross(f);
-            for (int c = 0; c < 3; ++c) loc[b * (D + nt) + 3 + c] += tq[c];
-          }
-        }
-    }
-    MPI_Allreduce(loc.data(), glob.data(), static_cast<int>(loc.size()), MPI_DOUBLE, MPI_SUM, comm);
-    body_load = glob;
+    coupling.fill_motion(m, std::span<const Kind>(P.kind), std::span<const std::int32_t>(P.tag), x,
+                         next);
+    return m;
   }
 
   /// Field u with the owned wall entries from their markers, then refreshed on the ghosts.
-  void marker_velocity(std::vector<Vec<D>>& u, std::span<const WallState<D>> state) {
-    apply_marker_velocity<D>(markers, std::span<const Kind>(P.kind),
-                             std::span<const std::int32_t>(P.tag), state, std::span<Vec<D>>(u));
+  void marker_velocity(std::vector<Vec<D>>& u, const SurfaceMotion<D>& motion) {
+    apply_marker_velocity<D>(markers, std::span<const Kind>(P.kind), motion, std::span<Vec<D>>(u));
     halo.gather(u);
   }
 
@@ -335,7 +303,9 @@ struct Simulation<D>::Impl {
     const std::size_t n = P.n_owned, nall = P.size();
     const auto x = std::span<const Vec<D>>(P.x);
     const double nu = scene.fluid.viscosity;
-    const auto now = wall_states(t), next = wall_states(t + dt);
+    // The bodies' trial motion over the step from their load guess (the last step's).
+    coupling.begin_step(dt);
+    const auto now = surface_motion(t, x, false);
     // Rigid displacement of each wall over the step.
     std::vector<Vec<D>> wall_step;
     for (const auto& w : scene.walls)
@@ -371,14 +341,15 @@ struct Simulation<D>::Impl {
           const Vec<D> visc = mu.empty() ? Vec<D>(nu * lap[i]) : Vec<D>(lap[i]);
           us[i] = P.v[i] + dt * (visc + gravity + repulsion[i]);
           xs[i] = P.x[i] + dt * us[i];
-        } else {
+        } else if (P.kind[i] == Kind::Wall) {
           us[i] = P.v[i];
           xs[i] = P.x[i] + wall_shift(i);
+        } else {
+          us[i] = P.v[i];
+          xs[i] = coupling.trial_position(static_cast<std::size_t>(P.tag[i]), P.xb[i]);
         }
       }
       halo.gather(us);
-      // Wall velocities of u* from the markers: the impermeability of the divergence.
-      marker_velocity(us, next);
       halo.gather_positions(xs);
     }
 
@@ -389,8 +360,6 @@ struct Simulation<D>::Impl {
     std::vector<Mat<D>> corr;
     if (scene.pressure.gradient_correction) corr = gradient_correction<D>(nl, xsp, k, volume);
     const double gvol = corr.empty() ? grad_volume : volume;
-    const auto divu =
-        divergence<D>(nl, xsp, k, gvol, std::span<const Vec<D>>(us), std::span<const Mat<D>>(corr));
     const double beta = scene.pressure.free_surface_threshold;
     const double divr_min = scene.pressure.free_surface_divergence > 0.0
                                 ? scene.pressure.free_surface_divergence
@@ -401,9 +370,10 @@ struct Simulation<D>::Impl {
 
     const bool no_tension = scene.pressure.no_tension;
     const auto kinds = std::span<const Kind>(P.kind);
-    const auto tags = std::span<const std::int32_t>(P.tag);
-    const auto walls = extrapolated_pressure_rows<D>(nl, xsp, k, kinds, tags, next,
-                                                     scene.walls.size(), gravity, rho0, no_tension);
+    // Walls at t + dt, bodies on trial: their velocities enter u* through the markers (the
+    // impermeability of the divergence), their accelerations the wall pressure rows.
+    SurfaceMotion<D> next = surface_motion(t + dt, xsp, true);
+    auto walls = extrapolated_pressure_rows<D>(nl, xsp, k, kinds, next, gravity, rho0, no_tension);
     std::vector<std::int64_t> row(nall, -1);
     std::int64_t nloc = 0, nsurf = 0;
     for (std::size_t i = 0; i < n; ++i) {
@@ -415,49 +385,69 @@ struct Simulation<D>::Impl {
     for (std::size_t i = 0; i < n; ++i)
       if (row[i] >= 0) row[i] += first;
     halo.gather(row);
-
-    // The density-deviation term: alpha rho0 (1 - n*/n0) / dt^2. Without tension only compression
-    // (n* > n0) enters it: a number density below n0 there means missing neighbours (a thin sheet,
-    // a splash) rather than an expansion of the fluid, and would suck the sheet into the walls.
-    const double alpha = scene.pressure.alpha;
-    std::vector<double> source(n, 0.0);
-    for (std::size_t i = 0; i < n; ++i) {
-      if (P.kind[i] != Kind::Fluid) continue;
-      const double deviation = 1.0 - nd[i] / n0;
-      source[i] = rho0 / dt * divu[i] +
-                  alpha * rho0 * (no_tension ? std::min(0.0, deviation) : deviation) / (dt * dt);
-    }
-
-    {
-      PhaseTimer timer(times.ppe_assembly, step_events().ppe_rows);
-      assemble_ppe<D>(sys, nl, xsp, k, lap_volume, std::span<const Kind>(P.kind),
-                      std::span<const std::int64_t>(row), std::span<const double>(source), walls);
-      sys.first_row = first;
-      sys.global_rows = all_sum(comm, nloc);
-      sys.symmetric = all_min(comm, sys.symmetric ? 1 : 0) == 1;
-      // Nothing fixes the pressure level without a free surface (a closed or periodic domain).
-      sys.constant_null_space = all_sum(comm, nsurf) == 0;
-    }
     std::vector<double> sol(static_cast<std::size_t>(nloc));
     for (std::size_t i = 0; i < n; ++i)
       if (row[i] >= 0) sol[static_cast<std::size_t>(row[i] - first)] = P.p[i];
-    SolveStats st;
-    try {
-      st = ppe.solve(sys, sol);
-    } catch (const RunError& e) {  // KSP's reason is the same on every rank
-      throw StopError(std::string(e.what()) + ", " + where());
+
+    // One PPE solve, or (free bodies) the coupling iterations: the body's trial motion changes
+    // only the right-hand side, so later solves reuse the operator and its AMG hierarchy.
+    for (int iteration = 0;; ++iteration) {
+      marker_velocity(us, next);
+      const auto divu = divergence<D>(nl, xsp, k, gvol, std::span<const Vec<D>>(us),
+                                      std::span<const Mat<D>>(corr));
+      // The density-deviation term: alpha rho0 (1 - n*/n0) / dt^2. Without tension only
+      // compression (n* > n0) enters it: a number density below n0 there means missing neighbours
+      // (a thin sheet, a splash) rather than an expansion of the fluid, and would suck the sheet
+      // into the walls.
+      const double alpha = scene.pressure.alpha;
+      std::vector<double> source(n, 0.0);
+      for (std::size_t i = 0; i < n; ++i) {
+        if (P.kind[i] != Kind::Fluid) continue;
+        const double deviation = 1.0 - nd[i] / n0;
+        source[i] = rho0 / dt * divu[i] +
+                    alpha * rho0 * (no_tension ? std::min(0.0, deviation) : deviation) / (dt * dt);
+      }
+      {
+        PhaseTimer timer(times.ppe_assembly, step_events().ppe_rows);
+        assemble_ppe<D>(sys, nl, xsp, k, lap_volume, kinds, std::span<const std::int64_t>(row),
+                        std::span<const double>(source), walls);
+        sys.first_row = first;
+        sys.global_rows = all_sum(comm, nloc);
+        sys.symmetric = all_min(comm, sys.symmetric ? 1 : 0) == 1;
+        // Nothing fixes the pressure level without a free surface (a closed or periodic domain).
+        sys.constant_null_space = all_sum(comm, nsurf) == 0;
+      }
+      SolveStats st;
+      try {
+        st = iteration == 0 ? ppe.solve(sys, sol)
+                            : ppe.solve_again(std::span<const double>(sys.rhs), sol);
+      } catch (const RunError& e) {  // KSP's reason is the same on every rank
+        throw StopError(std::string(e.what()) + ", " + where());
+      }
+      times.ppe_assembly += st.assembly_seconds;
+      times.ppe_setup += st.setup_seconds;
+      times.ppe_solve += st.solve_seconds;
+      if (iteration == 0)
+        ppe_its.push_back(st.iterations);
+      else
+        ppe_its.back() += st.iterations;
+      ksp_desc = st.ksp_type + "+" + st.pc_type;
+      for (std::size_t i = 0; i < n; ++i) {
+        const double pi = row[i] >= 0 ? sol[static_cast<std::size_t>(row[i] - first)] : 0.0;
+        P.p[i] = no_tension ? std::max(0.0, pi) : pi;
+      }
+      halo.gather(P.p);
+      if (coupling.size() == 0) break;
+      {
+        PhaseTimer timer(times.bodies, step_events().bodies);
+        coupling.compute_loads(comm, kinds, std::span<const std::int32_t>(P.tag),
+                               std::span<const Vec<D>>(P.xb), std::span<const double>(P.p), next,
+                               n);
+        if (coupling.converged_or_update()) break;
+        coupling.fill_motion(next, kinds, std::span<const std::int32_t>(P.tag), xsp, true);
+        walls = extrapolated_pressure_rows<D>(nl, xsp, k, kinds, next, gravity, rho0, no_tension);
+      }
     }
-    times.ppe_assembly += st.assembly_seconds;
-    times.ppe_setup += st.setup_seconds;
-    times.ppe_solve += st.solve_seconds;
-    ppe_its.push_back(st.iterations);
-    ksp_desc = st.ksp_type + "+" + st.pc_type;
-    for (std::size_t i = 0; i < n; ++i) {
-      const double pi = row[i] >= 0 ? sol[static_cast<std::size_t>(row[i] - first)] : 0.0;
-      P.p[i] = no_tension ? std::max(0.0, pi) : pi;
-    }
-    halo.gather(P.p);
-    if (!scene.bodies.empty()) body_forces(next);
 
     // Corrector: u = u* - dt / rho0 grad p; x = x_n + dt u.
     PhaseTimer timer(times.corrector, step_events().corrector);
@@ -466,14 +456,19 @@ struct Simulation<D>::Impl {
     std::vector<Vec<D>> shift;
     if (scene.shifting.enabled) shift = shifting(k, xsp);
     for (std::size_t i = 0; i < n; ++i) {
-      if (P.kind[i] != Kind::Fluid) {
+      if (P.kind[i] == Kind::Wall) {
         P.x[i] += wall_shift(i);
-        P.v[i] = next[static_cast<std::size_t>(P.tag[i])].velocity;
+        P.v[i] = next.velocity[i];
         continue;
       }
+      if (P.kind[i] == Kind::Body) continue;  // placed by their body below
       P.v[i] = us[i] - (dt / rho0) * gp[i];
       P.x[i] += dt * P.v[i];
       if (!shift.empty()) P.x[i] += shift[i];
+    }
+    if (coupling.size() > 0) {
+      PhaseTimer bt(times.bodies, step_events().bodies);
+      coupling.end_step(P);
     }
     check_finite();
     count_boundary_violations(t + dt);
@@ -676,24 +671,49 @@ struct Simulation<D>::Impl {
     std::vector<double> row{t};
     row.insert(row.end(), vals.begin(), vals.end());
     probes_csv.row(row);
-    if (scene.bodies.empty() || body_load.empty()) return;
-    constexpr int nt = D == 2 ? 1 : 3;
-    if (!bodies_csv.is_open()) {
-      std::vector<std::string> cols{"time", "body"};
-      for (const char* c : {"fx", "fy", "fz"}) cols.push_back(c);
-      cols.resize(2 + D);
-      if (D == 2) {
-        cols.push_back("torque");
-      } else {
-        for (const char* c : {"tx", "ty", "tz"}) cols.push_back(c);
-      }
-      bodies_csv = CsvWriter(options.out_dir / "bodies.csv", cols);
+    if (coupling.size() == 0) return;
+    if (!bodies_csv.is_open()) bodies_csv = CsvWriter(options.out_dir / "bodies.csv", body_columns());
+    for (std::size_t b = 0; b < coupling.size(); ++b) bodies_csv.row(body_row(b));
+  }
+
+  /// Header of bodies.csv: time, body index, centre of mass, quaternion (w, x, y, z; 2D: about
+  /// z), flume angle in degrees, velocity, angular velocity (2D: about z), hydrodynamic force and
+  /// torque about the centre of mass, coupling iterations of the step.
+  [[nodiscard]] static std::vector<std::string> body_columns() {
+    std::vector<std::string> cols{"time", "body"};
+    const char* axes[] = {"x", "y", "z"};
+    for (int c = 0; c < D; ++c) cols.push_back(axes[c]);
+    for (const char* c : {"qw", "qx", "qy", "qz", "angle_deg"}) cols.push_back(c);
+    for (int c = 0; c < D; ++c) cols.push_back(std::string("v") + axes[c]);
+    for (int c = 3 - rigid::rotation_dofs<D>; c < 3; ++c) cols.push_back(std::string("w") + axes[c]);
+    for (int c = 0; c < D; ++c) cols.push_back(std::string("f") + axes[c]);
+    for (int c = 3 - rigid::rotation_dofs<D>; c < 3; ++c) cols.push_back(std::string("t") + axes[c]);
+    cols.push_back("iterations");
+    return cols;
+  }
+
+  [[nodiscard]] std::vector<double> body_row(std::size_t b) const {
+    const auto& body = coupling.body(b);
+    const auto& s = body.state();
+    std::vector<double> r{t, static_cast<double>(b)};
+    for (int c = 0; c < D; ++c) r.push_back(s.position[c]);
+    if constexpr (D == 2) {
+      for (double c : {std::cos(0.5 * s.orientation), 0.0, 0.0, std::sin(0.5 * s.orientation)})
+        r.push_back(c);
+    } else {
+      for (double c : {s.orientation.w(), s.orientation.x(), s.orientation.y(), s.orientation.z()})
+        r.push_back(c);
     }
-    for (std::size_t b = 0; b < scene.bodies.size(); ++b) {
-      std::vector<double> r{t, static_cast<double>(b)};
-      for (int c = 0; c < D + nt; ++c) r.push_back(body_load[b * (D + nt) + c]);
-      bodies_csv.row(r);
+    r.push_back(coupling.flume_angle(b) * 180.0 / std::numbers::pi);
+    for (int c = 0; c < D; ++c) r.push_back(s.velocity[c]);
+    if constexpr (D == 2) {
+      r.push_back(body.angular_velocity());
+    } else {
+      for (int c = 0; c < 3; ++c) r.push_back(body.angular_velocity()[c]);
     }
+    for (double v : coupling.hydrodynamic_load(b)) r.push_back(v);
+    r.push_back(coupling.last_iterations());
+    return r;
   }
 
   void progress_line() {
@@ -718,6 +738,7 @@ struct Simulation<D>::Impl {
                          {"ppe_setup", phase_max(times.ppe_setup)},
                          {"ppe_solve", phase_max(times.ppe_solve)},
                          {"corrector", phase_max(times.corrector)},
+                         {"bodies", phase_max(times.bodies)},
                          {"probes", phase_max(times.probes)},
                          {"output", phase_max(times.output)}};
     if (rank != 0 || options.out_dir.empty()) return;
@@ -817,7 +838,8 @@ struct Simulation<D>::Impl {
     hd.outputs_written = writer ? writer->outputs_written() : 0;
     hd.repartitions = domain.repartition_count();
     hd.reason = reason;
-    sisph::write_checkpoint<D>(comm, file, hd, P, domain.partition_state(), ppe_its);
+    sisph::write_checkpoint<D>(comm, file, hd, P, domain.partition_state(), ppe_its,
+                               coupling.pack());
   }
 
   /// The failing state of a stopped run, for diagnosis: failed_state.h5 (the checkpoint format),
@@ -853,6 +875,7 @@ struct Simulation<D>::Impl {
     next_checkpoint = hd.next_checkpoint;
     last_output_step = static_cast<long>(hd.last_output_step);
     ppe_its = std::move(st.ppe_iterations);
+    coupling.unpack(st.body_state);
     restarted = true;
     restarted_from = file;
     if (options.out_dir.empty()) return;
@@ -927,8 +950,8 @@ const PhaseTimes& Simulation<D>::phase_times() const {
   return impl_->times;
 }
 template <int D>
-const std::vector<double>& Simulation<D>::body_loads() const {
-  return impl_->body_load;
+const BodyCoupling<D>& Simulation<D>::bodies() const {
+  return impl_->coupling;
 }
 template <int D>
 const BoundaryCounts& Simulation<D>::boundary_counts() const {

@@ -116,8 +116,10 @@ TEST(VirtualMarkers, LinearWeightsAndSlipVelocity) {
   // the normal part is always mirrored.
   for (double s : {0.0, 0.65, 1.0}) {
     std::vector<Vec<2>> u(x.size(), Vec<2>(1.0, 0.2));
-    const std::vector<WallState<2>> state{{Vec<2>::Zero(), Vec<2>::Zero(), s}};
-    apply_marker_velocity<2>(st, kind, tag, state, std::span<Vec<2>>(u));
+    SurfaceMotion<2> motion;
+    motion.resize(x.size());
+    motion.slip.assign(x.size(), s);
+    apply_marker_velocity<2>(st, kind, motion, std::span<Vec<2>>(u));
     EXPECT_NEAR(u[0][0], 2 * s - 1, 1e-12) << "slip " << s;
     EXPECT_NEAR(u[0][1], -0.2, 1e-12) << "slip " << s;
   }

@@ -167,6 +167,8 @@ void expect_same(const Scene& a, const Scene& b) {
   }
   EXPECT_EQ(a.boundary.interpolation, b.boundary.interpolation);
   EXPECT_EQ(a.boundary.repulsion, b.boundary.repulsion);
+  EXPECT_EQ(a.coupling.tolerance, b.coupling.tolerance);
+  EXPECT_EQ(a.coupling.max_iterations, b.coupling.max_iterations);
   ASSERT_EQ(a.probes.size(), b.probes.size());
   for (std::size_t i = 0; i < a.probes.size(); ++i) {
     EXPECT_EQ(a.probes[i].name, b.probes[i].name) << "probe " << i;

@@ -156,3 +156,38 @@ TEST(Checkpoint, RestartAtAnotherRankCountKeepsFrontAndPressure) {
     MPI_Comm_free(&half);
   }
 }
+
+// A free floating box (the light body of tests/validation/test_bodies.cpp, d0 = 1 cm): 20 steps +
+// checkpoint + restart + 20 steps equal 40 steps straight, bodies included (their state, the
+// coupling's load guess and relaxation are in the checkpoint); the body state is the same on
+// every rank.
+TEST(Checkpoint, RestartWithABodyContinuesBitwise) {
+  const Scene scene = load_scene(std::string(SISPH_SOURCE_DIR) + "/inputs/floating_box_2d.yaml",
+                                 {"pressure.rtol=1e-12", "coupling.tolerance=1e-6"});
+  const int rank = comm_rank(MPI_COMM_WORLD);
+  test::SharedTempDir dir(MPI_COMM_WORLD);
+  const auto file = dir.path() / "checkpoint.h5";
+  Simulation<2> straight(MPI_COMM_WORLD, scene, kQuiet);
+  for (int s = 0; s < 40; ++s) straight.step();
+  {
+    Simulation<2> first(MPI_COMM_WORLD, scene, kQuiet);
+    for (int s = 0; s < 20; ++s) first.step();
+    first.write_checkpoint(file, "test");
+  }
+  Simulation<2> cont(MPI_COMM_WORLD, scene, kQuiet, file);
+  for (int s = 0; s < 20; ++s) cont.step();
+  const auto a = straight.bodies().pack(), b = cont.bodies().pack();
+  EXPECT_EQ(a, b);
+  // The body has moved (the test would pass trivially for a body at rest).
+  EXPECT_GT(std::abs(straight.bodies().body(0).state().velocity[1]), 0.0);
+  // Every rank holds the same body state.
+  std::vector<double> root(a);
+  MPI_Bcast(root.data(), static_cast<int>(root.size()), MPI_DOUBLE, 0, MPI_COMM_WORLD);
+  EXPECT_EQ(root, a);
+  const State ref = gather(MPI_COMM_WORLD, straight.particles());
+  const State got = gather(MPI_COMM_WORLD, cont.particles());
+  if (rank == 0) {
+    ASSERT_EQ(got.size(), ref.size());
+    EXPECT_LE(worst_relative(ref, got), 1e-12);
+  }
+}

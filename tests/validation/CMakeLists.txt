@@ -18,3 +18,6 @@ sisph_test(NAME test_extremes SOURCES test_extremes.cpp LIBS sisph::config sisph
 add_test(NAME test_extremes_known_instabilities
          COMMAND $<TARGET_FILE:test_extremes> --gtest_filter=*KnownInstability*)
 set_tests_properties(test_extremes_known_instabilities PROPERTIES LABELS long TIMEOUT 600)
+# Rigid bodies in still water: a fixed submerged box's buoyancy, a floating box at its draft.
+sisph_test(NAME test_bodies SOURCES test_bodies.cpp LIBS sisph::config sisph::solver
+           RANKS 2 LABELS validation TIMEOUT 1200)

@@ -166,34 +166,42 @@ MarkerStencil<D> build_marker_stencil(std::span<const Vec<D>> x, std::span<const
   return st;
 }
 
-/// Per-wall boundary data: its velocity, acceleration and slip ratio (indexed by particle tag).
+/// The motion of the surface each wall or body particle belongs to, at the particle: velocity
+/// V_w and acceleration A_w (a wall's translation; on a rigid body V + omega x r and
+/// A + alpha x r + omega x (omega x r), r from its centre of mass), and the surface's slip ratio.
+/// Indexed like the particles; the entries of fluid particles are not used.
 template <int D>
-struct WallState {
-  Vec<D> velocity = Vec<D>::Zero();
-  Vec<D> acceleration = Vec<D>::Zero();
-  double slip = 0.0;
+struct SurfaceMotion {
+  std::vector<Vec<D>> velocity;
+  std::vector<Vec<D>> acceleration;
+  std::vector<double> slip;
+
+  void resize(std::size_t n) {
+    velocity.assign(n, Vec<D>::Zero());
+    acceleration.assign(n, Vec<D>::Zero());
+    slip.assign(n, 0.0);
+  }
 };
 
 /// Velocity field with the wall entries of the owned particles replaced by their marker values:
 /// u_w = V_w + R (u_m - V_w) (V_w alone where the wall has no fluid at its marker).
 template <int D>
 void apply_marker_velocity(const MarkerStencil<D>& st, std::span<const Kind> kind,
-                           std::span<const std::int32_t> tag, std::span<const WallState<D>> state,
-                           std::span<Vec<D>> u) {
+                           const SurfaceMotion<D>& motion, std::span<Vec<D>> u) {
   const auto uc = std::span<const Vec<D>>(u.data(), u.size());
   std::vector<Vec<D>> out(st.n_rows());
   for (std::size_t i = 0; i < st.n_rows(); ++i) {
     if (kind[i] == Kind::Fluid) continue;
-    const auto& ws = state[st.state_index(kind[i], tag[i])];
+    const Vec<D>& V = motion.velocity[i];
     if (!st.active[i]) {
-      out[i] = ws.velocity;
+      out[i] = V;
       continue;
     }
-    const Vec<D> rel = st.interpolate(i, uc) - ws.velocity;
+    const Vec<D> rel = st.interpolate(i, uc) - V;
     const Vec<D>& n = st.normal[i];
     const double un = n.dot(rel);
     const Vec<D> tangential = rel - un * n;
-    out[i] = ws.velocity - un * n + (2.0 * ws.slip - 1.0) * tangential;
+    out[i] = V - un * n + (2.0 * motion.slip[i] - 1.0) * tangential;
   }
   for (std::size_t i = 0; i < st.n_rows(); ++i)
     if (kind[i] != Kind::Fluid) u[i] = out[i];

@@ -18,8 +18,7 @@ namespace sisph {
 
 template <int D, class K>
 WallRows extrapolated_pressure_rows(const NeighbourList& nl, std::span<const Vec<D>> x, const K& k,
-                                    std::span<const Kind> kind, std::span<const std::int32_t> tag,
-                                    std::span<const WallState<D>> state, std::size_t n_walls,
+                                    std::span<const Kind> kind, const SurfaceMotion<D>& motion,
                                     const Vec<D>& gravity, double rho0, bool no_tension) {
   WallRows rows;
   const std::size_t n = nl.n_rows();
@@ -45,9 +44,7 @@ WallRows extrapolated_pressure_rows(const NeighbourList& nl, std::span<const Vec
       }
       if (sum > 0.0) {
         for (auto e = first; e < rows.weight.size(); ++e) rows.weight[e] /= sum;
-        const std::size_t si = kind[i] == Kind::Body ? n_walls + static_cast<std::size_t>(tag[i])
-                                                     : static_cast<std::size_t>(tag[i]);
-        const Vec<D> a = state[si].acceleration;
+        const Vec<D>& a = motion.acceleration[i];
         // Without tension a wall pushes but never pulls: above the fluid (its weight pointing
         // away from the wall) the hydrostatic term would make the wall's pressure lower.
         const double hydro = rho0 * (gravity - a).dot(moment) / sum;

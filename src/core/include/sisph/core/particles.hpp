@@ -19,6 +19,9 @@ struct Particles {
   std::vector<std::int64_t> gid;  ///< global id, unique and independent of the rank count
   std::vector<Kind> kind;         ///< fluid, wall or body
   std::vector<std::int32_t> tag;  ///< index of the scene object the particle came from
+  /// Body particles: position in the body frame (centre of mass at the origin), so that the body's
+  /// pose places them (x = X + R xb); zero for the others.
+  std::vector<Vec<D>> xb;
 
   std::size_t n_owned = 0;  ///< entries [0, n_owned) are owned by this rank, the rest are ghosts
 
@@ -35,6 +38,7 @@ struct Particles {
     f(gid);
     f(kind);
     f(tag);
+    f(xb);
   }
 
   void resize(std::size_t n) {
@@ -45,13 +49,14 @@ struct Particles {
   void drop_ghosts() { resize(n_owned); }
 
   void push_back(const Vec<D>& xi, const Vec<D>& vi, double pi, std::int64_t g, Kind k,
-                 std::int32_t t) {
+                 std::int32_t t, const Vec<D>& body_frame = Vec<D>::Zero()) {
     x.push_back(xi);
     v.push_back(vi);
     p.push_back(pi);
     gid.push_back(g);
     kind.push_back(k);
     tag.push_back(t);
+    xb.push_back(body_frame);
   }
 };
 

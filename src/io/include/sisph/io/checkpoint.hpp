@@ -42,16 +42,19 @@ struct CheckpointState {
   /// written at the reading rank count; empty otherwise.
   std::vector<char> partition;
   std::vector<int> ppe_iterations;  ///< PPE iterations of every step so far (every rank)
+  std::vector<double> body_state;   ///< the rigid bodies' state (every rank; empty without bodies)
   bool same_rank_count = false;     ///< the file was written at the reading rank count
 };
 
 /// Writes the owned particles of every rank (collective). `partition` is this rank's partition
-/// state, `ppe_iterations` the same on every rank (rank 0's is stored). Throws RunError naming the
+/// state, `ppe_iterations` and `body_state` (the rigid bodies, solver/body_coupling.hpp) the same
+/// on every rank (rank 0's are stored). Throws RunError naming the
 /// file on failure (on every rank); `path` is then untouched.
 template <int D>
 void write_checkpoint(MPI_Comm comm, const std::filesystem::path& path,
                       const CheckpointHeader& header, Particles<D>& particles,
-                      const std::vector<char>& partition, const std::vector<int>& ppe_iterations);
+                      const std::vector<char>& partition, const std::vector<int>& ppe_iterations,
+                      const std::vector<double>& body_state = {});
 
 /// Reads a checkpoint written by write_checkpoint (collective). Throws InputError naming the file
 /// when it cannot be opened, is not a checkpoint, has another dimension, or holds other

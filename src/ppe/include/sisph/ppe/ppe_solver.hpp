@@ -37,6 +37,10 @@ class PpeSolver {
   /// Solves the system; x holds the initial guess of the local rows on entry and the solution on
   /// return. Throws RunError when KSP diverges or hits its iteration limit.
   SolveStats solve(const LinearSystem& sys, std::span<double> x);
+  /// Solves again with the operator and preconditioner of the last solve() and a new right-hand
+  /// side (the same local rows), x the initial guess on entry: a rigid-body coupling iteration
+  /// changes only the right-hand side. Throws RunError as solve().
+  SolveStats solve_again(std::span<const double> rhs, std::span<double> x);
 
  private:
   struct Impl;

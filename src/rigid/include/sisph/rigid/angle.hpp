@@ -30,6 +30,13 @@ class AngleUnwrapper {
  public:
   double operator()(double wrapped);
   [[nodiscard]] double value() const { return value_; }
+  [[nodiscard]] double last_sample() const { return last_; }
+  /// Continues a saved sequence (a checkpoint): its unwrapped value and last wrapped sample.
+  void resume(double value, double last_sample) {
+    started_ = true;
+    value_ = value;
+    last_ = last_sample;
+  }
 
  private:
   bool started_ = false;

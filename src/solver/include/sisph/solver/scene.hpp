@@ -102,6 +102,12 @@ struct BoundaryParams {
   bool repulsion = true;
 };
 
+/// The sub-iteration of the fluid-body coupling (solver/body_coupling.hpp).
+struct CouplingParams {
+  double tolerance = 1.0e-2;  ///< on the bodies' load residual, as an acceleration [m/s^2]
+  int max_iterations = 50;    ///< PPE solves per step at most
+};
+
 /// A rigid body (issue 4). Its shape is given in its shape frame; `position` places the shape
 /// frame's origin (a box's or cylinder's centre) in the world and `angle` turns it (2D: about +z,
 /// counter-clockwise; 3D: about `axis`), both at t = 0. Mass from `density` or `mass` (exactly
@@ -151,6 +157,7 @@ struct Scene {
   PressureParams pressure;
   ShiftingParams shifting;
   BoundaryParams boundary;
+  CouplingParams coupling;
   OutputParams output;
   std::vector<FluidBlock> fluid_blocks;
   std::vector<WallSpec> walls;

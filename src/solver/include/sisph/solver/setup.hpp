@@ -8,6 +8,8 @@
 #include <cstdint>
 
 #include "sisph/core/particles.hpp"
+#include "sisph/boundary/wall_geometry.hpp"
+#include "sisph/rigid/body.hpp"
 #include "sisph/rigid/shape.hpp"
 #include "sisph/solver/scene.hpp"
 
@@ -26,6 +28,15 @@ template <int D>
 rigid::Shape<D> body_shape(const BodySpec& b);
 template <int D>
 Mat<D> body_rotation(const BodySpec& b);
+/// The rigid body of a scene body: mass properties exactly from its shape and density (or mass),
+/// degrees of freedom from its motion (fixed: none; planar, 3D: x, z and the rotation about y),
+/// the initial pose (`position` places the shape frame's origin) and velocities (`velocity` is the
+/// centre of mass's).
+template <int D>
+rigid::RigidBody<D> make_body(const BodySpec& b);
+/// A body's surface for the virtual markers at the pose (X, R) of its centre of mass.
+template <int D>
+BodySurface<D> body_surface(const rigid::RigidBody<D>& body, const Vec<D>& X, const Mat<D>& R);
 /// A world point in a body's shape frame at its initial pose.
 template <int D>
 Vec<D> body_frame(const BodySpec& b, const Vec<D>& x) {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "sisph/core/particles.hpp"
+#include "sisph/solver/body_coupling.hpp"
 #include "sisph/solver/scene.hpp"
 #include "sisph/solver/setup.hpp"
 
@@ -24,7 +25,7 @@ struct RunOptions {
 /// Wall seconds spent in each phase of the step (this rank).
 struct PhaseTimes {
   double neighbours = 0, halo = 0, predictor = 0, ppe_assembly = 0, ppe_setup = 0, ppe_solve = 0,
-         corrector = 0, probes = 0, output = 0;
+         corrector = 0, bodies = 0, probes = 0, output = 0;
 };
 
 /// Fluid particles found where they must never be, counted after every step (all ranks).
@@ -67,9 +68,8 @@ class Simulation {
   [[nodiscard]] ParticleCounts counts() const;
   [[nodiscard]] const PhaseTimes& phase_times() const;
   [[nodiscard]] const BoundaryCounts& boundary_counts() const;
-  /// Hydrodynamic load of each body at the last step: force (D components), then torque about its
-  /// reference point (1 in 2D, 3 in 3D), reduced over all ranks.
-  [[nodiscard]] const std::vector<double>& body_loads() const;
+  /// The rigid bodies: their state, hydrodynamic load of the last step, angle, iterations.
+  [[nodiscard]] const BodyCoupling<D>& bodies() const;
   /// PPE iterations of every step so far.
   [[nodiscard]] const std::vector<int>& ppe_iterations() const;
   /// The KSP and PC types of the last solve.

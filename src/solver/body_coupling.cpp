@@ -1,0 +1,278 @@
+#include "sisph/solver/body_coupling.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "sisph/core/error.hpp"
+#include "sisph/solver/setup.hpp"
+
+namespace sisph {
+namespace {
+
+/// w x r: in 2D w is the angular velocity about +z.
+template <int D>
+Vec<D> cross(const rigid::AngularVec<D>& w, const Vec<D>& r) {
+  if constexpr (D == 2) {
+    return w * Vec<2>(-r[1], r[0]);
+  } else {
+    return w.cross(r);
+  }
+}
+
+template <int D>
+void put_angular(std::vector<double>& out, const rigid::AngularVec<D>& w) {
+  if constexpr (D == 2) {
+    out.push_back(w);
+  } else {
+    for (int c = 0; c < 3; ++c) out.push_back(w[c]);
+  }
+}
+
+}  // namespace
+
+template <int D>
+BodyCoupling<D>::BodyCoupling(const Scene& scene, const Vec<D>& gravity, double rho0, double d0)
+    : gravity_(gravity),
+      rho0_(rho0),
+      d0_(d0),
+      tolerance_(scene.coupling.tolerance),
+      max_iterations_(scene.coupling.max_iterations) {
+  for (const auto& b : scene.bodies) {
+    bodies_.push_back(make_body<D>(b));
+    slip_.push_back(b.slip);
+    any_free_ = any_free_ || b.motion != BodySpec::Motion::Fixed;
+    const auto& body = bodies_.back();
+    rigid::AngleUnwrapper u;
+    u(rigid::flume_angle(body.state().orientation));
+    angle_.push_back(u);
+    double inertia = 0.0;
+    if constexpr (D == 2) {
+      inertia = body.inertia_body();
+    } else {
+      inertia = body.inertia_body().trace() / 3.0;
+    }
+    for (int c = 0; c < D; ++c) scale_.push_back(1.0 / body.mass());
+    for (int c = 0; c < nt; ++c) scale_.push_back(1.0 / std::sqrt(inertia * body.mass()));
+  }
+  load_.assign(bodies_.size() * nq, 0.0);
+  hydro_.assign(bodies_.size() * nq, 0.0);
+  trial_ = bodies_;
+}
+
+template <int D>
+void BodyCoupling<D>::make_trials() {
+  trial_ = bodies_;
+  for (std::size_t b = 0; b < bodies_.size(); ++b) {
+    const double* q = load_.data() + b * nq;
+    Vec<D> f;
+    for (int c = 0; c < D; ++c) f[c] = q[c];
+    rigid::AngularVec<D> tq;
+    if constexpr (D == 2) {
+      tq = q[2];
+    } else {
+      tq = Vec<3>(q[3], q[4], q[5]);
+    }
+    trial_[b].step(f, tq, dt_);
+  }
+}
+
+template <int D>
+void BodyCoupling<D>::begin_step(double dt) {
+  dt_ = dt;
+  iteration_ = 0;
+  last_residual_.clear();
+  omega_ = std::min(omega_, 1.0);
+  make_trials();
+}
+
+template <int D>
+Vec<D> BodyCoupling<D>::trial_position(std::size_t b, const Vec<D>& xb) const {
+  return trial_[b].position_of(xb);
+}
+
+template <int D>
+void BodyCoupling<D>::fill_motion(SurfaceMotion<D>& motion, std::span<const Kind> kind,
+                                  std::span<const std::int32_t> tag, std::span<const Vec<D>> x,
+                                  bool next) const {
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (kind[i] != Kind::Body) continue;
+    const auto b = static_cast<std::size_t>(tag[i]);
+    const auto& s0 = bodies_[b];
+    const auto& s1 = trial_[b];
+    const auto& body = next ? s1 : s0;
+    const Vec<D> r = x[i] - body.state().position;
+    const auto w = body.angular_velocity();
+    motion.velocity[i] = body.state().velocity + cross<D>(w, r);
+    if (dt_ > 0.0) {
+      const Vec<D> a = (s1.state().velocity - s0.state().velocity) / dt_;
+      const rigid::AngularVec<D> alpha = (s1.angular_velocity() - s0.angular_velocity()) / dt_;
+      motion.acceleration[i] = a + cross<D>(alpha, r) + cross<D>(w, cross<D>(w, r));
+    } else {
+      motion.acceleration[i].setZero();
+    }
+    motion.slip[i] = slip_[b];
+  }
+}
+
+template <int D>
+void BodyCoupling<D>::compute_loads(MPI_Comm comm, std::span<const Kind> kind,
+                                    std::span<const std::int32_t> tag, std::span<const Vec<D>> xb,
+                                    std::span<const double> p, const SurfaceMotion<D>& motion,
+                                    std::size_t n_owned) {
+  std::vector<double> local(bodies_.size() * nq, 0.0);
+  const double area = std::pow(d0_, D - 1);
+  for (std::size_t i = 0; i < n_owned; ++i) {
+    if (kind[i] != Kind::Body) continue;
+    const auto b = static_cast<std::size_t>(tag[i]);
+    const auto& body = trial_[b];
+    const Mat<D> R = body.rotation();
+    const Vec<D> xw = body.position_of(xb[i]);
+    const Vec<D> g_a = gravity_ - motion.acceleration[i];
+    double* out = local.data() + b * nq;
+    for (int k = 0; k < D; ++k)
+      for (int sgn : {-1, 1}) {
+        Vec<D> e = Vec<D>::Zero();
+        e[k] = sgn;
+        if (rigid::inside(body.shape(), Vec<D>(xb[i] + d0_ * e))) continue;
+        // An exposed face: area d0^(D-1), outward normal n, the pressure carried from the
+        // particle to the face centre along the hydrostatic gradient.
+        const Vec<D> n = R * e;
+        const Vec<D> xf = xw + 0.5 * d0_ * n;
+        const double pf = p[i] + rho0_ * g_a.dot(xf - xw);
+        const Vec<D> f = -pf * area * n;
+        const Vec<D> arm = xf - body.state().position;
+        for (int c = 0; c < D; ++c) out[c] += f[c];
+        if constexpr (D == 2) {
+          out[2] += arm[0] * f[1] - arm[1] * f[0];
+        } else {
+          const Vec<3> tq = arm.cross(f);
+          for (int c = 0; c < 3; ++c) out[3 + c] += tq[c];
+        }
+      }
+  }
+  MPI_Allreduce(local.data(), hydro_.data(), static_cast<int>(local.size()), MPI_DOUBLE, MPI_SUM,
+                comm);
+}
+
+template <int D>
+std::vector<double> BodyCoupling<D>::scaled_residual() const {
+  std::vector<double> r(load_.size(), 0.0);
+  for (std::size_t b = 0; b < bodies_.size(); ++b) {
+    const auto& body = bodies_[b];
+    const auto& dofs = body.dofs();
+    for (int c = 0; c < nq; ++c) {
+      const bool free = c < D ? dofs.translate[static_cast<std::size_t>(c)]
+                              : dofs.rotate[static_cast<std::size_t>(c - D)];
+      if (!free) continue;
+      const std::size_t j = b * nq + static_cast<std::size_t>(c);
+      const double weight = c < D ? body.mass() * gravity_[c] : 0.0;
+      r[j] = (hydro_[j] + weight - load_[j]) * scale_[j];
+    }
+  }
+  return r;
+}
+
+template <int D>
+bool BodyCoupling<D>::converged_or_update() {
+  ++iteration_;
+  auto finish = [&] {
+    last_iterations_ = iteration_;
+    max_iterations_seen_ = std::max(max_iterations_seen_, iteration_);
+    return true;
+  };
+  if (!any_free_) return finish();
+  const auto r = scaled_residual();
+  double norm = 0.0;
+  for (double v : r) norm = std::max(norm, std::abs(v));
+  if (norm <= tolerance_) return finish();
+  if (iteration_ >= max_iterations_) {
+    ++unconverged_steps_;
+    return finish();
+  }
+  // Aitken's dynamic relaxation (Irons & Tuck; Kuettler & Wall 2008) of the fixed point
+  // Q <- H(Q) + m g, on the residuals scaled to accelerations.
+  if (!last_residual_.empty()) {
+    double num = 0.0, den = 0.0;
+    for (std::size_t j = 0; j < r.size(); ++j) {
+      const double d = r[j] - last_residual_[j];
+      num += last_residual_[j] * d;
+      den += d * d;
+    }
+    if (den > 0.0) omega_ = std::clamp(-omega_ * num / den, 1e-3, 1.5);
+  }
+  for (std::size_t j = 0; j < r.size(); ++j) load_[j] += omega_ * r[j] / scale_[j];
+  last_residual_ = r;
+  make_trials();
+  return false;
+}
+
+template <int D>
+void BodyCoupling<D>::end_step(Particles<D>& P) {
+  bodies_ = trial_;
+  for (std::size_t b = 0; b < bodies_.size(); ++b)
+    angle_[b](rigid::flume_angle(bodies_[b].state().orientation));
+  for (std::size_t i = 0; i < P.n_owned; ++i) {
+    if (P.kind[i] != Kind::Body) continue;
+    const auto& body = bodies_[static_cast<std::size_t>(P.tag[i])];
+    P.x[i] = body.position_of(P.xb[i]);
+    P.v[i] = body.velocity_of(P.xb[i]);
+  }
+}
+
+template <int D>
+std::vector<double> BodyCoupling<D>::pack() const {
+  std::vector<double> out;
+  for (std::size_t b = 0; b < bodies_.size(); ++b) {
+    const auto& s = bodies_[b].state();
+    for (int c = 0; c < D; ++c) out.push_back(s.position[c]);
+    if constexpr (D == 2) {
+      out.push_back(s.orientation);
+    } else {
+      for (double c : {s.orientation.w(), s.orientation.x(), s.orientation.y(), s.orientation.z()})
+        out.push_back(c);
+    }
+    for (int c = 0; c < D; ++c) out.push_back(s.velocity[c]);
+    put_angular<D>(out, s.angular_momentum);
+    for (int c = 0; c < nq; ++c) out.push_back(load_[b * nq + static_cast<std::size_t>(c)]);
+    out.push_back(angle_[b].value());
+    out.push_back(angle_[b].last_sample());
+  }
+  out.push_back(omega_);
+  return out;
+}
+
+template <int D>
+void BodyCoupling<D>::unpack(const std::vector<double>& state) {
+  constexpr std::size_t per = D + (D == 2 ? 1 : 4) + D + nt + nq + 2;
+  if (state.size() != per * bodies_.size() + 1)
+    throw InputError("checkpoint: its rigid-body state does not match the scene's bodies");
+  const double* s = state.data();
+  for (std::size_t b = 0; b < bodies_.size(); ++b) {
+    rigid::RigidState<D> st;
+    for (int c = 0; c < D; ++c) st.position[c] = *s++;
+    if constexpr (D == 2) {
+      st.orientation = *s++;
+    } else {
+      st.orientation = Eigen::Quaterniond(s[0], s[1], s[2], s[3]);
+      s += 4;
+    }
+    for (int c = 0; c < D; ++c) st.velocity[c] = *s++;
+    if constexpr (D == 2) {
+      st.angular_momentum = *s++;
+    } else {
+      st.angular_momentum = Vec<3>(s[0], s[1], s[2]);
+      s += 3;
+    }
+    bodies_[b].set_state(st);
+    for (int c = 0; c < nq; ++c) load_[b * nq + static_cast<std::size_t>(c)] = *s++;
+    angle_[b].resume(s[0], s[1]);
+    s += 2;
+  }
+  omega_ = *s;
+  trial_ = bodies_;
+}
+
+template class BodyCoupling<2>;
+template class BodyCoupling<3>;
+
+}  // namespace sisph

@@ -1,0 +1,93 @@
+// Rigid bodies in still water (docs/validation.md, "Rigid bodies"):
+// - a fixed box submerged in the 2D tank: the hydrodynamic force, averaged over 0.2-0.5 s, is
+//   within 3 % of the buoyancy rho g V, its horizontal part and the torque about the centre below
+//   1 % of rho g V (times the box's width for the torque), on the ranks of the suite;
+// - a free box of density 0.5 rho_w released at rest at its draft (rho_b / rho_w) h floats there:
+//   draft within 5 % or 0.5 d0 of (rho_b / rho_w) h against the far-field surface, level within
+//   2 degrees, at every step to t = 1 s, with the coupling converged at every step and no fluid
+//   inside the box.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "sisph/config/scene_loader.hpp"
+#include "sisph/core/mpi.hpp"
+#include "sisph/solver/simulation.hpp"
+
+using namespace sisph;
+
+namespace {
+
+const RunOptions kQuiet{{}, {}, false};
+
+Scene scene(const std::string& file, std::vector<std::string> overrides = {}) {
+  return load_scene(std::string(SISPH_SOURCE_DIR) + "/inputs/" + file, overrides);
+}
+
+}  // namespace
+
+TEST(Bodies, FixedSubmergedBoxFeelsItsBuoyancy) {
+  const Scene s = scene("fixed_box_2d.yaml");
+  const auto& b = s.bodies[0];
+  const double rho = s.fluid.density, g = std::abs(s.fluid.gravity[1]);
+  const double volume = b.size[0] * b.size[1];
+  const double buoyancy = rho * g * volume;
+  Simulation<2> sim(MPI_COMM_WORLD, s, kQuiet);
+  double fx = 0.0, fy = 0.0, tz = 0.0;
+  int n = 0;
+  while (sim.time() < s.time.end - 1e-9) {
+    sim.step();
+    if (sim.time() < 0.2) continue;
+    const auto load = sim.bodies().hydrodynamic_load(0);
+    fx += load[0];
+    fy += load[1];
+    tz += load[2];
+    ++n;
+  }
+  fx /= n;
+  fy /= n;
+  tz /= n;
+  if (comm_rank(MPI_COMM_WORLD) == 0)
+    std::printf("fixed box: F = (%.4f, %.4f) N/m against rho g V = %.4f (%+.3f %%), torque %.3e N\n",
+                fx, fy, buoyancy, 100.0 * (fy / buoyancy - 1.0), tz);
+  EXPECT_NEAR(fy, buoyancy, 0.03 * buoyancy);
+  EXPECT_LT(std::abs(fx), 0.01 * buoyancy);
+  EXPECT_LT(std::abs(tz), 0.01 * buoyancy * b.size[0]);
+  EXPECT_EQ(sim.boundary_counts().fluid_in_walls_max, 0);
+  // A fixed body does not move.
+  EXPECT_EQ(sim.bodies().body(0).state().position[1], b.position[1]);
+}
+
+TEST(Bodies, FloatingBoxStaysAtItsDraftAndLevel) {
+  const Scene s = scene("floating_box_2d.yaml");
+  const auto& b = s.bodies[0];
+  const double d0 = s.particles.spacing;
+  const double h = b.size[1];
+  const double draft = b.density / s.fluid.density * h;
+  const double tolerance = std::max(0.05 * draft, 0.5 * d0);
+  Simulation<2> sim(MPI_COMM_WORLD, s, kQuiet);
+  double worst_draft = 0.0, worst_angle = 0.0;
+  int most_iterations = 0;
+  while (sim.time() < s.time.end - 1e-9) {
+    sim.step();
+    const auto probes = sim.probe_values();  // surface heights left and right of the box
+    const double surface = 0.5 * (probes[0] + probes[1]);
+    const auto& body = sim.bodies().body(0);
+    const double bottom = body.state().position[1] - 0.5 * h;
+    worst_draft = std::max(worst_draft, std::abs(surface - bottom - draft));
+    worst_angle = std::max(worst_angle, std::abs(sim.bodies().flume_angle(0)) * 180.0 /
+                                            std::numbers::pi);
+    most_iterations = std::max(most_iterations, sim.bodies().last_iterations());
+  }
+  if (comm_rank(MPI_COMM_WORLD) == 0)
+    std::printf("floating box: worst draft error %.3e m (tolerance %.3e), worst angle %.3f deg, "
+                "at most %d coupling iterations a step\n",
+                worst_draft, tolerance, worst_angle, most_iterations);
+  EXPECT_LT(worst_draft, tolerance);
+  EXPECT_LT(worst_angle, 2.0);
+  EXPECT_EQ(sim.bodies().unconverged_steps(), 0);
+  // The light body needs the coupling: more than one PPE solve in some step.
+  EXPECT_GT(most_iterations, 1);
+  EXPECT_EQ(sim.boundary_counts().fluid_in_walls_max, 0);
+}
