@@ -37,3 +37,11 @@ if(TARGET sisph)
            COMMAND sh -c "$<TARGET_FILE:sisph> check ${CMAKE_SOURCE_DIR}/inputs/dambreak_2d.yaml --set particles.spcing=1; test $? -eq 2")
   set_tests_properties(app_bad_scene_exit_2 PROPERTIES LABELS unit)
 endif()
+# The benchmark app writes one CSV row per run, at the size asked for (docs/performance.md).
+if(TARGET sisph_bench)
+  add_test(NAME app_bench
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/app_bench.sh $<TARGET_FILE:sisph_bench>
+                   "${MPIEXEC_EXECUTABLE} --oversubscribe" ${CMAKE_SOURCE_DIR}/inputs/dambreak_2d.yaml
+                   ${CMAKE_BINARY_DIR}/app_bench)
+  set_tests_properties(app_bench PROPERTIES LABELS mpi PROCESSORS 2 TIMEOUT 300)
+endif()
