@@ -159,6 +159,7 @@ Row bench(MPI_Comm comm, const sisph::Scene& scene, const Args& args, double rss
   for (long s = 0; s < args.warmup; ++s) sim.step();
   const std::vector<double> before = phase_vector(sim.phase_times());
   const std::size_t its_before = sim.ppe_iterations().size();
+  const long setups_before = sim.ppe_setups();
   MPI_Barrier(comm);
   const double t0 = MPI_Wtime();
   for (long s = 0; s < args.steps; ++s) sim.step();
@@ -200,6 +201,7 @@ Row bench(MPI_Comm comm, const sisph::Scene& scene, const Args& args, double rss
   }
   r.add("ppe_its_mean", its_sum / static_cast<double>(its.size() - its_before));
   r.add("ppe_its_max", std::to_string(its_max));
+  r.add("ppe_setups", std::to_string(sim.ppe_setups() - setups_before));
   // Peak resident memory of the largest rank (getrusage), and per particle: that rank's peak
   // times the rank count over the particle count; `_above_start` subtracts what the process held
   // before the simulation was made (MPI, PETSc and the libraries).
@@ -252,9 +254,15 @@ int main(int argc, char** argv) {
       if (args.csv.empty()) {
         std::printf("%s\n%s\n", header.c_str(), line.c_str());
       } else {
-        std::error_code ec;
-        const bool fresh =
-            !std::filesystem::exists(args.csv, ec) || std::filesystem::file_size(args.csv, ec) == 0;
+        std::string first;
+        {
+          std::ifstream in(args.csv);
+          std::getline(in, first);
+        }
+        const bool fresh = first.empty();
+        // Rows of another version (other columns) must not go under that file's header.
+        if (!fresh && first != header)
+          throw sisph::InputError(args.csv + " has other columns than this sisph_bench writes");
         std::ofstream f(args.csv, std::ios::app);
         if (fresh) f << header << "\n";
         f << line << "\n";

@@ -76,6 +76,7 @@ constexpr auto kSchema = std::to_array<SchemaEntry>({
     {"pressure.max_iterations", Shape::Scalar},
     {"pressure.ksp_type", Shape::Scalar},
     {"pressure.pc_type", Shape::Scalar},
+    {"pressure.amg_reuse_steps", Shape::Scalar},
     {"shifting", Shape::Map},
     {"shifting.enabled", Shape::Scalar},
     {"shifting.coefficient", Shape::Scalar},
@@ -720,6 +721,7 @@ void read_pressure(const Reader& r, const MapView& root, Scene& s) {
   s.pressure.solver.ksp_type = std::string(m->choice("ksp_type", kKspTypes, std::string_view{}));
   s.pressure.solver.pc_type =
       std::string(m->choice("pc_type", kPcTypes, std::string_view{"hypre"}));
+  s.pressure.solver.amg_reuse_steps = m->integer("amg_reuse_steps", 1, 1);
 }
 
 void read_boundary(const Reader& r, const MapView& root, Scene& s) {
@@ -1265,6 +1267,7 @@ std::string scene_to_yaml(const Scene& s) {
     << (s.pressure.solver.ksp_type.empty() ? std::string("default") : s.pressure.solver.ksp_type)
     << "\n";
   o << "  pc_type: " << s.pressure.solver.pc_type << "\n";
+  o << "  amg_reuse_steps: " << s.pressure.solver.amg_reuse_steps << "\n";
   o << "shifting:\n";
   o << "  enabled: " << yes_no(s.shifting.enabled) << "\n";
   o << "  coefficient: " << fmt(s.shifting.coefficient) << "\n";

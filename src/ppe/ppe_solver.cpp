@@ -59,6 +59,8 @@ struct PpeSolver::Impl {
   bool last_symmetric = false;
   bool last_singular = false;
   bool configured = false;
+  int solves_since_setup = 0;  ///< solves with the current preconditioner (0: none set up)
+  std::uint64_t row_key = 0;   ///< LinearSystem::row_key of the current preconditioner's setup
 
   ~Impl() {
     if (A) MatDestroy(&A);
@@ -174,6 +176,7 @@ SolveStats PpeSolver::solve(const LinearSystem& sys, std::span<double> xsol) {
     // preconditioner must forget the old sizes.
     check(KSPReset(m.ksp), "KSPReset");
     m.configured = false;
+    m.solves_since_setup = 0;
     if (m.b) VecDestroy(&m.b);
     if (m.x) VecDestroy(&m.x);
     check(MatCreateVecs(m.A, &m.x, &m.b), "MatCreateVecs");
@@ -192,14 +195,31 @@ SolveStats PpeSolver::solve(const LinearSystem& sys, std::span<double> xsol) {
   st.assembly_seconds = t1 - t0;
 
   if (!m.configured || m.last_symmetric != sys.symmetric ||
-      m.last_singular != sys.constant_null_space)
+      m.last_singular != sys.constant_null_space) {
     m.configure(sys.symmetric, sys.constant_null_space);
+    m.solves_since_setup = 0;
+  }
+  // A hierarchy is only reused for the rows it was built on (the same unknowns in the same order
+  // on every rank; a stale hierarchy on shifted rows stalls the Krylov method). Collective, so
+  // every rank decides the same.
+  bool rebuild =
+      m.solves_since_setup == 0 || m.solves_since_setup >= std::max(1, m.params.amg_reuse_steps);
+  if (!rebuild) {
+    int other_rows = sys.row_key != m.row_key ? 1 : 0, any_other = 0;
+    MPI_Allreduce(&other_rows, &any_other, 1, MPI_INT, MPI_MAX, m.comm);
+    rebuild = any_other != 0;
+  }
   PetscLogEventBegin(events().setup, 0, 0, 0, 0);
+  check(KSPSetReusePreconditioner(m.ksp, rebuild ? PETSC_FALSE : PETSC_TRUE),
+        "KSPSetReusePreconditioner");
   check(KSPSetOperators(m.ksp, m.A, m.A), "KSPSetOperators");
   check(KSPSetUp(m.ksp), "KSPSetUp");
   PetscLogEventEnd(events().setup, 0, 0, 0, 0);
   double t2 = MPI_Wtime();
   st.setup_seconds = t2 - t1;
+  st.preconditioner_rebuilt = rebuild;
+  m.solves_since_setup = rebuild ? 1 : m.solves_since_setup + 1;
+  if (rebuild) m.row_key = sys.row_key;
 
   PetscLogEventBegin(events().solve, 0, 0, 0, 0);
   check(KSPSolve(m.ksp, m.b, m.x), "KSPSolve");

@@ -129,6 +129,7 @@ struct Simulation<D>::Impl {
   long nstep = 0;
   PhaseTimes times;
   std::vector<int> ppe_its;
+  long ppe_setups = 0;  ///< solves that set the preconditioner up (pressure.amg_reuse_steps)
   std::string ksp_desc;
   ParticleCounts initial_counts;
   double wall_start = MPI_Wtime();
@@ -382,6 +383,12 @@ struct Simulation<D>::Impl {
                       std::span<const std::int64_t>(row), std::span<const double>(source), walls);
       sys.first_row = first;
       sys.global_rows = all_sum(comm, nloc);
+      // The particles of the rows, in order (FNV-1a over their ids): the PPE solver reuses a
+      // preconditioner only for the same rows.
+      std::uint64_t key = 1469598103934665603ULL;
+      for (std::size_t i = 0; i < n; ++i)
+        if (row[i] >= 0) key = (key ^ static_cast<std::uint64_t>(P.gid[i])) * 1099511628211ULL;
+      sys.row_key = key;
       sys.symmetric = all_min(comm, sys.symmetric ? 1 : 0) == 1;
       // Nothing fixes the pressure level without a free surface (a closed or periodic domain).
       sys.constant_null_space = all_sum(comm, nsurf) == 0;
@@ -399,6 +406,7 @@ struct Simulation<D>::Impl {
     times.ppe_setup += st.setup_seconds;
     times.ppe_solve += st.solve_seconds;
     ppe_its.push_back(st.iterations);
+    if (st.preconditioner_rebuilt) ++ppe_setups;
     ksp_desc = st.ksp_type + "+" + st.pc_type;
     for (std::size_t i = 0; i < n; ++i) {
       const double pi = row[i] >= 0 ? sol[static_cast<std::size_t>(row[i] - first)] : 0.0;
@@ -669,7 +677,10 @@ struct Simulation<D>::Impl {
                               {"wall", initial_counts.wall},
                               {"body", initial_counts.body}};
     j["seconds_per_phase"] = ph;
-    j["ppe"] = {{"iterations_mean", mean_its}, {"iterations_max", max_its}, {"solver", ksp_desc}};
+    j["ppe"] = {{"iterations_mean", mean_its},
+                {"iterations_max", max_its},
+                {"preconditioner_setups", ppe_setups},
+                {"solver", ksp_desc}};
     j["peak_memory_bytes"] = {{"max_per_rank", rss_max},
                               {"total", rss_sum},
                               {"per_particle", rss_sum / std::max<double>(1.0, c.total())}};
@@ -862,6 +873,10 @@ const BoundaryCounts& Simulation<D>::boundary_counts() const {
 template <int D>
 const std::vector<int>& Simulation<D>::ppe_iterations() const {
   return impl_->ppe_its;
+}
+template <int D>
+long Simulation<D>::ppe_setups() const {
+  return impl_->ppe_setups;
 }
 template <int D>
 std::string Simulation<D>::solver_description() const {

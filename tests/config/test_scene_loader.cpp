@@ -117,6 +117,7 @@ void expect_same(const Scene& a, const Scene& b) {
   EXPECT_EQ(a.pressure.solver.max_iterations, b.pressure.solver.max_iterations);
   EXPECT_EQ(a.pressure.solver.ksp_type, b.pressure.solver.ksp_type);
   EXPECT_EQ(a.pressure.solver.pc_type, b.pressure.solver.pc_type);
+  EXPECT_EQ(a.pressure.solver.amg_reuse_steps, b.pressure.solver.amg_reuse_steps);
   EXPECT_EQ(a.shifting.enabled, b.shifting.enabled);
   EXPECT_EQ(a.shifting.coefficient, b.shifting.coefficient);
   EXPECT_EQ(a.output.interval, b.output.interval);
@@ -201,6 +202,7 @@ TEST(SceneLoader, FullExampleHasEveryValueItGives) {
   EXPECT_EQ(s.pressure.solver.max_iterations, 500);
   EXPECT_EQ(s.pressure.solver.ksp_type, "cg");
   EXPECT_EQ(s.pressure.solver.pc_type, "gamg");
+  EXPECT_EQ(s.pressure.solver.amg_reuse_steps, 5);
   EXPECT_TRUE(s.shifting.enabled);
   EXPECT_EQ(s.shifting.coefficient, 0.4);
   EXPECT_EQ(s.output.interval, 0.02);
@@ -278,6 +280,7 @@ TEST(SceneLoader, DefaultsAreFilledIn2D) {
   EXPECT_EQ(s.pressure.solver.max_iterations, 1000);
   EXPECT_EQ(s.pressure.solver.ksp_type, "");
   EXPECT_EQ(s.pressure.solver.pc_type, "hypre");
+  EXPECT_EQ(s.pressure.solver.amg_reuse_steps, 1);
   EXPECT_FALSE(s.shifting.enabled);
   EXPECT_EQ(s.shifting.coefficient, 0.5);
   EXPECT_EQ(s.output.interval, 0.05);

@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 #include <petscsys.h>
 
+#include <algorithm>
+#include <cmath>
 #include <map>
 
 #include "sisph/config/scene_loader.hpp"
@@ -65,4 +67,35 @@ TEST(SceneSwitches, ShiftingAndSmagorinskyTakeEffect) {
   }
   EXPECT_GT(dx, 1e-4);  // m
   EXPECT_GT(dv, 1e-3);  // m/s
+}
+
+// pressure.amg_reuse_steps: the preconditioner is set up at most once every k solves while the rows
+// stay the same particles in the same order (still water), and KSP still solves each step's
+// matrix, so the pressures equal those of a setup every step to the solver tolerance.
+TEST(SolverOptions, AmgReuseStepsSetsThePreconditionerUpEveryKSolves) {
+  auto run = [](int reuse) {
+    Scene s = load_scene(std::string(SISPH_SOURCE_DIR) + "/inputs/hydrostatic_2d.yaml",
+                         {"pressure.amg_reuse_steps=" + std::to_string(reuse),
+                          "particles.spacing=0.02", "geometry.walls.0.layers=2"});
+    Simulation<2> sim(MPI_COMM_SELF, s, {{}, {}, false});
+    for (int i = 0; i < 10; ++i) sim.step();
+    std::map<std::int64_t, double> p;
+    const auto& P = sim.particles();
+    for (std::size_t i = 0; i < P.n_owned; ++i) p[P.gid[i]] = P.p[i];
+    return std::pair{sim.ppe_setups(), p};
+  };
+  const auto [setups1, p1] = run(1);
+  const auto [setups5, p5] = run(5);
+  EXPECT_EQ(setups1, 10);
+  // At most every fifth solve sets up for its own sake; the others set up because the rows changed
+  // (particles crossing a Morton cell reorder them, the free surface gains or loses one).
+  EXPECT_GE(setups5, 2);
+  EXPECT_LT(setups5, setups1);
+  double pmax = 0.0, dp = 0.0;
+  for (const auto& [g, v] : p1) {
+    pmax = std::max(pmax, std::abs(v));
+    dp = std::max(dp, std::abs(p5.at(g) - v));
+  }
+  EXPECT_GT(pmax, 1000.0);  // Pa: rho g H is 3900 Pa
+  EXPECT_LT(dp, 1e-5 * pmax) << "largest pressure " << pmax << " Pa";
 }

@@ -17,6 +17,9 @@ struct LinearSystem {
   /// No row fixes the pressure level (a closed or periodic domain without free surface): the
   /// constants are the null space, passed to PETSc, and the solution has zero mean.
   bool constant_null_space = false;
+  /// What the rows stand for, in order (e.g. a hash of the particle ids of the rows): a
+  /// preconditioner set up for another row order is not reused (PpeParams::amg_reuse_steps).
+  std::uint64_t row_key = 0;
 
   [[nodiscard]] std::int64_t local_rows() const {
     return static_cast<std::int64_t>(offsets.size()) - 1;

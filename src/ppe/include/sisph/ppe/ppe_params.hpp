@@ -11,6 +11,10 @@ struct PpeParams {
   int max_iterations = 1000;  ///< KSP iteration limit; not converging is a run error
   std::string ksp_type;       ///< empty: cg for a symmetric matrix, bcgs otherwise
   std::string pc_type = "hypre";
+  /// Solves that share one preconditioner setup (the BoomerAMG hierarchy): 1 builds it anew for
+  /// every solve; k > 1 keeps it for up to k solves while the matrix changes under it (KSP still
+  /// solves the current matrix to rtol). A change in the number of unknowns rebuilds it early.
+  int amg_reuse_steps = 1;
 };
 
 }  // namespace sisph

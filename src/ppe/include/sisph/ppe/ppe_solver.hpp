@@ -23,6 +23,7 @@ struct SolveStats {
   double assembly_seconds = 0.0;
   double setup_seconds = 0.0;
   double solve_seconds = 0.0;
+  bool preconditioner_rebuilt = false;  ///< the preconditioner was set up for this solve
 };
 
 class PpeSolver {

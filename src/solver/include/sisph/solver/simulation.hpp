@@ -69,6 +69,9 @@ class Simulation {
   [[nodiscard]] const BoundaryCounts& boundary_counts() const;
   /// PPE iterations of every step so far.
   [[nodiscard]] const std::vector<int>& ppe_iterations() const;
+  /// Solves so far that set the PPE preconditioner up (fewer than the steps with
+  /// pressure.amg_reuse_steps > 1; since this run started, a restart counts anew).
+  [[nodiscard]] long ppe_setups() const;
   /// The KSP and PC types of the last solve.
   [[nodiscard]] std::string solver_description() const;
   /// Writes summary.json into the output folder (collective; rank 0 writes).

@@ -1,0 +1,15 @@
+# expect: pressure.amg_reuse_steps: must be >= 1, got 0
+dimension: 2
+domain:
+  min: [0, 0]
+  max: [1, 1]
+particles:
+  spacing: 0.05
+time:
+  end: 0.1
+geometry:
+  fluid:
+    - min: [0, 0]
+      max: [0.5, 0.5]
+pressure:
+  amg_reuse_steps: 0  # <- error
