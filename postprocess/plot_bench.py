@@ -11,6 +11,7 @@ particle count, the phases per step, strong-scaling speed-up and weak-scaling ef
 """
 import argparse
 import csv
+import math
 import statistics
 import sys
 from collections import defaultdict
@@ -169,12 +170,16 @@ def plot(s, path, machine):
     # (d) weak scaling: same particles per rank
     a = ax[1][1]
     for d in dims:
+        # Same particles per rank to within a factor 2^(1/4) (the counts of a series are close to
+        # but not exactly powers of two times each other).
         per_rank = defaultdict(dict)
         for e in s:
             if e["dim"] == d:
-                per_rank[e["particles"] // e["ranks"]][e["ranks"]] = e["t_min"]
-        for q in sorted(per_rank):
-            pts = per_rank[q]
+                q = round(4 * math.log2(e["particles"] / e["ranks"])) / 4
+                per_rank[q][e["ranks"]] = e["t_min"]
+        for key in sorted(per_rank):
+            pts = per_rank[key]
+            q = int(round(2**key, -3))
             if 1 not in pts or len(pts) < 2:
                 continue
             ps = sorted(pts)

@@ -7,8 +7,8 @@
 #                         [--steps S] [--repeat R] [--out DIR] [-- extra sisph_bench arguments]
 #
 # Sizes: min-particles (10000) doubled up to max-particles (default 80000: the whole default
-# bench takes about 10 minutes on 2 cores; --max-particles 1300000 runs up to 1.28 million); the
-# 3D series starts at 20000.
+# bench took 13 minutes on 2 shared cores at load average 7-9; --max-particles 1300000 runs up
+# to 1.28 million); the 3D series starts at 20000.
 # Outputs in DIR (out/bench): bench.csv, machine.txt, bench.png, bench_table.md.
 # Builds nothing: run scripts/setup.sh first (BUILD_DIR selects the build, default build).
 set -euo pipefail
