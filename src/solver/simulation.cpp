@@ -225,9 +225,11 @@ struct Simulation<D>::Impl {
   }
 
   /// Field u with the owned wall entries from their markers, then refreshed on the ghosts.
-  void marker_velocity(std::vector<Vec<D>>& u, std::span<const WallState<D>> state) {
+  void marker_velocity(std::vector<Vec<D>>& u, std::span<const WallState<D>> state,
+                       double kick = 0.0) {
     apply_marker_velocity<D>(markers, std::span<const Kind>(P.kind),
-                             std::span<const std::int32_t>(P.tag), state, std::span<Vec<D>>(u));
+                             std::span<const std::int32_t>(P.tag), state, std::span<Vec<D>>(u),
+                             gravity, kick);
     halo.gather(u);
   }
 
@@ -325,8 +327,12 @@ struct Simulation<D>::Impl {
         }
       }
       halo.gather(us);
-      // Wall velocities of u* from the markers: the impermeability of the divergence.
-      marker_velocity(us, next);
+      // Wall velocities of u* from the markers: the impermeability of the divergence, mirrored
+      // about the wall's velocity plus the normal body-force kick dt (g - A_w) . n n that its
+      // pressure rows take back out (boundary/virtual_markers.hpp). Without tension the rows
+      // drop that term where it pulls and the solved pressure is clipped at 0, so nothing takes
+      // the kick back out: the mirror stays about V_w there (docs/method.md, step 6).
+      marker_velocity(us, next, scene.pressure.no_tension ? 0.0 : dt);
       halo.gather_positions(xs);
     }
 

@@ -121,4 +121,32 @@ TEST(VirtualMarkers, LinearWeightsAndSlipVelocity) {
     EXPECT_NEAR(u[0][0], 2 * s - 1, 1e-12) << "slip " << s;
     EXPECT_NEAR(u[0][1], -0.2, 1e-12) << "slip " << s;
   }
+  // The predicted field of water at rest, u* = dt g everywhere: mirrored about the reference
+  // V_w + dt ((g - A_w) . n) n the wall takes the normal part of dt g (no normal jump at the wall,
+  // so no divergence from it), the tangential part mirrored as without the reference (no slip:
+  // the body force along a wall is not held by it).
+  const Vec<2> g(0.3, -9.81);
+  const double dt = 1e-3;
+  for (double s : {0.0, 0.65, 1.0}) {
+    std::vector<Vec<2>> u(x.size(), dt * g);
+    const std::vector<WallState<2>> state{{Vec<2>::Zero(), Vec<2>::Zero(), s}};
+    apply_marker_velocity<2>(st, kind, tag, state, std::span<Vec<2>>(u), g, dt);
+    EXPECT_NEAR(u[0][1], dt * g[1], 1e-14) << "slip " << s;
+    EXPECT_NEAR(u[0][0], (2 * s - 1) * dt * g[0], 1e-14) << "slip " << s;
+    // Without the reference (the viscous term's wall velocity) the normal part is mirrored.
+    std::vector<Vec<2>> v(x.size(), dt * g);
+    apply_marker_velocity<2>(st, kind, tag, state, std::span<Vec<2>>(v));
+    EXPECT_NEAR(v[0][1], -dt * g[1], 1e-14) << "slip " << s;
+  }
+  {
+    // A floor accelerating upwards at a: the reference is dt (g - a) . n n, the normal difference
+    // of u* from it is mirrored.
+    const Vec<2> a(0.0, 2.0);
+    std::vector<Vec<2>> u(x.size(), dt * g);
+    const std::vector<WallState<2>> state{{Vec<2>::Zero(), a, 1.0}};
+    apply_marker_velocity<2>(st, kind, tag, state, std::span<Vec<2>>(u), g, dt);
+    const double ref = dt * (g[1] - a[1]);
+    EXPECT_NEAR(u[0][0], dt * g[0], 1e-14);
+    EXPECT_NEAR(u[0][1], ref - (dt * g[1] - ref), 1e-14);
+  }
 }

@@ -4,8 +4,9 @@
 /// Fluid values are interpolated at the marker, f_m = sum_j a_wj f_j over fluid particles j (owned
 /// or ghost) within the kernel support of x_m, with first-order consistent (moving least squares)
 /// weights, Shepard weights where the fluid around the marker is too sparse for them. From f_m:
-///   velocity  u_w = V_w + R (u_m - V_w),  R = -n n^T + (2 s - 1)(I - n n^T)
-///             (normal component mirrored: impermeable; tangential: s = 1 free slip, s = 0 no slip)
+///   velocity  u_w = V_r + R (u_m - V_r),  R = -n n^T + (2 s - 1)(I - n n^T)
+///             (normal component mirrored: impermeable; tangential: s = 1 free slip, s = 0 no slip;
+///             V_r = V_w, or for the predicted velocity V_w + dt ((g - A_w) . n) n)
 ///   pressure  p_w = p_m + rho0 (g - A_w) . (x_w - x_m)
 /// with V_w, A_w the wall's velocity and acceleration and n the surface normal into the fluid.
 /// The pressure relation was tried as a row of the PPE and is unstable (docs/method.md, step 6):
@@ -165,11 +166,19 @@ struct WallState {
 };
 
 /// Velocity field with the wall entries of the owned particles replaced by their marker values:
-/// u_w = V_w + R (u_m - V_w) (V_w alone where the wall has no fluid at its marker).
+/// u_w = V_r + R (u_m - V_r) (V_w alone where the wall has no fluid at its marker), mirrored about
+/// the reference velocity V_r = V_w + kick ((g - A_w) . n) n. The viscous term at the start of the
+/// step passes kick = 0 (V_r = V_w); the divergence of the predicted field u* passes kick = dt: u*
+/// carries the body force's dt g, and the wall's pressure rows hold its normal part against the
+/// wall (the gradient rho0 (g - A_w) . n), whose correction takes V_r back to V_w. Fluid at rest
+/// then has div u* = 0 at the wall as everywhere else (docs/method.md, step 6). The tangential
+/// part of the body force is not held by the wall (it drives a channel flow), so the no-slip
+/// mirror stays about V_w.
 template <int D>
 void apply_marker_velocity(const MarkerStencil<D>& st, std::span<const Kind> kind,
                            std::span<const std::int32_t> tag, std::span<const WallState<D>> state,
-                           std::span<Vec<D>> u) {
+                           std::span<Vec<D>> u, const Vec<D>& gravity = Vec<D>::Zero(),
+                           double kick = 0.0) {
   const auto uc = std::span<const Vec<D>>(u.data(), u.size());
   std::vector<Vec<D>> out(st.n_rows());
   for (std::size_t i = 0; i < st.n_rows(); ++i) {
@@ -179,11 +188,12 @@ void apply_marker_velocity(const MarkerStencil<D>& st, std::span<const Kind> kin
       out[i] = ws.velocity;
       continue;
     }
-    const Vec<D> rel = st.interpolate(i, uc) - ws.velocity;
     const Vec<D>& n = st.normal[i];
+    const Vec<D> ref = ws.velocity + kick * n.dot(gravity - ws.acceleration) * n;
+    const Vec<D> rel = st.interpolate(i, uc) - ref;
     const double un = n.dot(rel);
     const Vec<D> tangential = rel - un * n;
-    out[i] = ws.velocity - un * n + (2.0 * ws.slip - 1.0) * tangential;
+    out[i] = ref - un * n + (2.0 * ws.slip - 1.0) * tangential;
   }
   for (std::size_t i = 0; i < st.n_rows(); ++i)
     if (kind[i] != Kind::Fluid) u[i] = out[i];
