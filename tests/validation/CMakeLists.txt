@@ -18,3 +18,6 @@ sisph_test(NAME test_extremes SOURCES test_extremes.cpp LIBS sisph::config sisph
 add_test(NAME test_extremes_known_instabilities
          COMMAND $<TARGET_FILE:test_extremes> --gtest_filter=*KnownInstability*)
 set_tests_properties(test_extremes_known_instabilities PROPERTIES LABELS long TIMEOUT 600)
+# Still water around a submerged box (the fluid under its bottom face).
+sisph_test(NAME test_submerged_box SOURCES test_submerged_box.cpp
+           LIBS sisph::config sisph::solver LABELS validation TIMEOUT 600)
