@@ -12,15 +12,16 @@
 //   a particle jetting out of the impact at more than a few times U would be a blow-up), pressure
 //   < 50 rho U^2 (the impact pressure coefficient p / (rho U^2) of a flat impact is of order 1-10).
 // Every case prints its maxima, relative to its bounds. The still-water pressure bound holds from
-// the second step; the first projection from rest is bounded by 2 rho g H (see the test).
-// Measured with the virtual-marker walls (1 rank): alpha 0 / 0.01 / 0.1 at 0.19 / 0.06 / 0.05 of
-// the speed bound, first step at 1.89 rho g H; CFL 0.25 at 0.64 of the speed and 0.55 of the
-// pressure bound; zero viscosity likewise. Known instabilities (`long` tier, fail): alpha 1 blows
-// up within 20 steps (2900 m/s, 7.3 MPa; the domain guard stops it); CFL 0.05 reaches 2.2 of the
-// pressure bound (125 kPa at the upstream corner at t = 0.17 s) and 1.37 of the speed bound (a
-// particle at the front on the floor), CFL 0.1 1.13 of the pressure bound: near-wall pressure
-// spikes that grow as 1 / dt (with the foundation's walls they were 0.98 and 0.52); CFL 0.5
-// reaches 5.5 rho g H; the impact ejects a particle at 20 m/s = 4 U.
+// the second step; the first projection from rest is checked on its own, against the same bound.
+// Measured with the virtual-marker walls (1 rank): alpha 0 / 0.01 / 0.1 at 0.15 / 0.016 / 0.057
+// of the speed bound, first step at 0.94 rho g H (1.89 before the wall velocity in div u* was
+// mirrored about the predicted reference, docs/method.md step 6); CFL 0.25 at 0.64 of the speed and
+// 0.55 of the pressure bound; zero viscosity likewise. Known instabilities (`long` tier, fail):
+// alpha 1 blows up within 20 steps (2900 m/s, 7.3 MPa; the domain guard stops it); CFL 0.05
+// reaches 2.2 of the pressure bound (125 kPa at the upstream corner at t = 0.17 s) and 1.37 of the
+// speed bound (a particle at the front on the floor), CFL 0.1 1.13 of the pressure bound: near-wall
+// pressure spikes that grow as 1 / dt (with the foundation's walls they were 0.98 and 0.52); CFL
+// 0.5 reaches 5.5 rho g H; the impact ejects a particle at 20 m/s = 4 U.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -101,12 +102,13 @@ TEST(Extremes, HydrostaticAlpha) {
   for (const std::string alpha : {"0", "0.01", "0.1"}) {
     const Maxima m = run_and_track(hydrostatic(alpha));
     expect_bounded("hydrostatic alpha " + alpha, m, 0.1 * std::sqrt(kG * H), 1.5 * kRho * kG * H);
-    // The first step projects the water from rest with p = 0: the mirrored normal velocity of the
-    // virtual-marker walls counts the wall's impermeability in the divergence while the wall's
-    // pressure rows hold it too, so the bottom layer gets up to twice rho g H for that one step.
+    // The first step projects the water from rest with p = 0. Before the wall velocity in div u*
+    // was mirrored about the predicted reference, the mirrored gravity kick counted the floor's
+    // impermeability in the divergence while the wall's pressure rows held it too, and the bottom
+    // layer got up to twice rho g H for that one step (measured 1.89); now 0.94.
     std::printf("  first step: max pressure %.1f Pa (%.3f rho g H)\n", m.first_pressure,
                 m.first_pressure / (kRho * kG * H));
-    EXPECT_LT(m.first_pressure, 2.0 * kRho * kG * H) << "alpha " << alpha;
+    EXPECT_LT(m.first_pressure, 1.5 * kRho * kG * H) << "alpha " << alpha;
   }
 }
 
