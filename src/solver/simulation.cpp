@@ -133,6 +133,7 @@ struct Simulation<D>::Impl {
   long nstep = 0;
   PhaseTimes times;
   std::vector<int> ppe_its;
+  long ppe_setups = 0;  ///< solves that set the preconditioner up (pressure.amg_reuse_steps)
   std::string ksp_desc;
   ParticleCounts initial_counts;
   double wall_start = MPI_Wtime();
@@ -246,8 +247,10 @@ struct Simulation<D>::Impl {
   }
 
   /// Field u with the owned wall entries from their markers, then refreshed on the ghosts.
-  void marker_velocity(std::vector<Vec<D>>& u, const SurfaceMotion<D>& motion) {
-    apply_marker_velocity<D>(markers, std::span<const Kind>(P.kind), motion, std::span<Vec<D>>(u));
+  void marker_velocity(std::vector<Vec<D>>& u, const SurfaceMotion<D>& motion,
+                       double kick = 0.0) {
+    apply_marker_velocity<D>(markers, std::span<const Kind>(P.kind), motion, std::span<Vec<D>>(u),
+                             gravity, kick);
     halo.gather(u);
   }
 
@@ -388,11 +391,22 @@ struct Simulation<D>::Impl {
     std::vector<double> sol(static_cast<std::size_t>(nloc));
     for (std::size_t i = 0; i < n; ++i)
       if (row[i] >= 0) sol[static_cast<std::size_t>(row[i] - first)] = P.p[i];
+    // The particles of the rows, in order (FNV-1a over their ids): the PPE solver reuses a
+    // preconditioner only for the same rows.
+    std::uint64_t key = 1469598103934665603ULL;
+    for (std::size_t i = 0; i < n; ++i)
+      if (row[i] >= 0) key = (key ^ static_cast<std::uint64_t>(P.gid[i])) * 1099511628211ULL;
 
     // One PPE solve, or (free bodies) the coupling iterations: the body's trial motion changes
     // only the right-hand side, so later solves reuse the operator and its AMG hierarchy.
+    // The mirror of u* is about the wall's velocity plus the normal body-force kick
+    // dt (g - A_w) . n n that its pressure rows take back out (boundary/virtual_markers.hpp).
+    // Without tension the rows drop that term where it pulls and the solved pressure is clipped
+    // at 0, so nothing takes the kick back out: the mirror stays about V_w there (docs/method.md,
+    // step 6).
+    const double kick = scene.pressure.no_tension ? 0.0 : dt;
     for (int iteration = 0;; ++iteration) {
-      marker_velocity(us, next);
+      marker_velocity(us, next, kick);
       const auto divu = divergence<D>(nl, xsp, k, gvol, std::span<const Vec<D>>(us),
                                       std::span<const Mat<D>>(corr));
       // The density-deviation term: alpha rho0 (1 - n*/n0) / dt^2. Without tension only
@@ -413,6 +427,7 @@ struct Simulation<D>::Impl {
                         std::span<const double>(source), walls);
         sys.first_row = first;
         sys.global_rows = all_sum(comm, nloc);
+        sys.row_key = key;
         sys.symmetric = all_min(comm, sys.symmetric ? 1 : 0) == 1;
         // Nothing fixes the pressure level without a free surface (a closed or periodic domain).
         sys.constant_null_space = all_sum(comm, nsurf) == 0;
@@ -431,6 +446,7 @@ struct Simulation<D>::Impl {
         ppe_its.push_back(st.iterations);
       else
         ppe_its.back() += st.iterations;
+      if (st.preconditioner_rebuilt) ++ppe_setups;
       ksp_desc = st.ksp_type + "+" + st.pc_type;
       for (std::size_t i = 0; i < n; ++i) {
         const double pi = row[i] >= 0 ? sol[static_cast<std::size_t>(row[i] - first)] : 0.0;
@@ -761,7 +777,10 @@ struct Simulation<D>::Impl {
                               {"wall", initial_counts.wall},
                               {"body", initial_counts.body}};
     j["seconds_per_phase"] = ph;
-    j["ppe"] = {{"iterations_mean", mean_its}, {"iterations_max", max_its}, {"solver", ksp_desc}};
+    j["ppe"] = {{"iterations_mean", mean_its},
+                {"iterations_max", max_its},
+                {"preconditioner_setups", ppe_setups},
+                {"solver", ksp_desc}};
     j["peak_memory_bytes"] = {{"max_per_rank", rss_max},
                               {"total", rss_sum},
                               {"per_particle", rss_sum / std::max<double>(1.0, c.total())}};
@@ -960,6 +979,10 @@ const BoundaryCounts& Simulation<D>::boundary_counts() const {
 template <int D>
 const std::vector<int>& Simulation<D>::ppe_iterations() const {
   return impl_->ppe_its;
+}
+template <int D>
+long Simulation<D>::ppe_setups() const {
+  return impl_->ppe_setups;
 }
 template <int D>
 std::string Simulation<D>::solver_description() const {

@@ -21,3 +21,6 @@ set_tests_properties(test_extremes_known_instabilities PROPERTIES LABELS long TI
 # Rigid bodies in still water: a fixed submerged box's buoyancy, a floating box at its draft.
 sisph_test(NAME test_bodies SOURCES test_bodies.cpp LIBS sisph::config sisph::solver
            RANKS 2 LABELS validation TIMEOUT 1200)
+# Still water around a submerged box (the fluid under its bottom face).
+sisph_test(NAME test_submerged_box SOURCES test_submerged_box.cpp
+           LIBS sisph::config sisph::solver LABELS validation TIMEOUT 600)
