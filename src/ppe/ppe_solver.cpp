@@ -58,7 +58,12 @@ struct PpeSolver::Impl {
   PetscInt n_global = -1;
   bool last_symmetric = false;
   bool last_singular = false;
+  /// KSPSolve on b from the guess in x with the operator and preconditioner in place; the
+  /// solution goes to xsol.
+  void run_ksp(SolveStats& st, std::span<double> xsol);
   bool configured = false;
+  int solves_since_setup = 0;  ///< solves with the current preconditioner (0: none set up)
+  std::uint64_t row_key = 0;   ///< LinearSystem::row_key of the current preconditioner's setup
 
   ~Impl() {
     if (A) MatDestroy(&A);
@@ -117,6 +122,72 @@ std::string fmt_g(double v) {
 }
 }  // namespace
 
+/// KSPSolve of the last operator on m.b from the initial guess m.x; the solution goes to xsol.
+/// Fills the iteration count, residual, reason, types and solve time of st; throws RunError when
+/// KSP failed.
+void PpeSolver::Impl::run_ksp(SolveStats& st, std::span<double> xsol) {
+  auto& m = *this;
+  const auto n = static_cast<PetscInt>(xsol.size());
+  const double t2 = MPI_Wtime();
+  PetscLogEventBegin(events().solve, 0, 0, 0, 0);
+  check(KSPSolve(m.ksp, m.b, m.x), "KSPSolve");
+  PetscLogEventEnd(events().solve, 0, 0, 0, 0);
+  st.solve_seconds = MPI_Wtime() - t2;
+
+  PetscInt its = 0;
+  check(KSPGetIterationNumber(m.ksp, &its), "KSPGetIterationNumber");
+  PetscReal rn = 0;
+  check(KSPGetResidualNorm(m.ksp, &rn), "KSPGetResidualNorm");
+  KSPConvergedReason reason;
+  check(KSPGetConvergedReason(m.ksp, &reason), "KSPGetConvergedReason");
+  KSPType kt = nullptr;
+  check(KSPGetType(m.ksp, &kt), "KSPGetType");
+  PC pc = nullptr;
+  check(KSPGetPC(m.ksp, &pc), "KSPGetPC");
+  PCType pt = nullptr;
+  check(PCGetType(pc, &pt), "PCGetType");
+  st.iterations = static_cast<int>(its);
+  st.residual_norm = static_cast<double>(rn);
+  st.reason = static_cast<int>(reason);
+  st.ksp_type = kt ? kt : "";
+  st.pc_type = pt ? pt : "";
+
+  const PetscScalar* ra = nullptr;
+  check(VecGetArrayRead(m.x, &ra), "VecGetArrayRead");
+  for (PetscInt i = 0; i < n; ++i) xsol[static_cast<std::size_t>(i)] = ra[i];
+  check(VecRestoreArrayRead(m.x, &ra), "VecRestoreArrayRead");
+  // GMRES and BiCGStab report a breakdown when the residual vanishes exactly (a zero right-hand
+  // side): that is convergence.
+  PetscReal bnorm = 0;  // only needed when KSP failed (the reason is the same on every rank)
+  if (reason < 0) check(VecNorm(m.b, NORM_2, &bnorm), "VecNorm");
+  if (reason == KSP_DIVERGED_BREAKDOWN && rn <= std::max(m.params.rtol * bnorm, m.params.atol))
+    st.reason = static_cast<int>(KSP_CONVERGED_ATOL);
+  else if (reason < 0)
+    throw RunError("PPE did not converge: KSP reason " + std::to_string(static_cast<int>(reason)) +
+                   " (" + KSPConvergedReasons[reason] + ") after " + std::to_string(its) +
+                   " iterations, residual norm " + fmt_g(rn) + " (right-hand side norm " +
+                   fmt_g(bnorm) + ")");
+}
+
+SolveStats PpeSolver::solve_again(std::span<const double> rhs, std::span<double> xsol) {
+  auto& m = *impl_;
+  if (!m.A || static_cast<PetscInt>(rhs.size()) != m.n_local ||
+      static_cast<PetscInt>(xsol.size()) != m.n_local)
+    throw RunError("PPE: solve_again without a matching previous solve");
+  SolveStats st;
+  const double t0 = MPI_Wtime();
+  PetscScalar* a = nullptr;
+  check(VecGetArray(m.b, &a), "VecGetArray");
+  for (std::size_t i = 0; i < rhs.size(); ++i) a[i] = rhs[i];
+  check(VecRestoreArray(m.b, &a), "VecRestoreArray");
+  check(VecGetArray(m.x, &a), "VecGetArray");
+  for (std::size_t i = 0; i < xsol.size(); ++i) a[i] = xsol[i];
+  check(VecRestoreArray(m.x, &a), "VecRestoreArray");
+  st.assembly_seconds = MPI_Wtime() - t0;
+  m.run_ksp(st, xsol);
+  return st;
+}
+
 SolveStats PpeSolver::solve(const LinearSystem& sys, std::span<double> xsol) {
   auto& m = *impl_;
   SolveStats st;
@@ -174,6 +245,7 @@ SolveStats PpeSolver::solve(const LinearSystem& sys, std::span<double> xsol) {
     // preconditioner must forget the old sizes.
     check(KSPReset(m.ksp), "KSPReset");
     m.configured = false;
+    m.solves_since_setup = 0;
     if (m.b) VecDestroy(&m.b);
     if (m.x) VecDestroy(&m.x);
     check(MatCreateVecs(m.A, &m.x, &m.b), "MatCreateVecs");
@@ -192,53 +264,33 @@ SolveStats PpeSolver::solve(const LinearSystem& sys, std::span<double> xsol) {
   st.assembly_seconds = t1 - t0;
 
   if (!m.configured || m.last_symmetric != sys.symmetric ||
-      m.last_singular != sys.constant_null_space)
+      m.last_singular != sys.constant_null_space) {
     m.configure(sys.symmetric, sys.constant_null_space);
+    m.solves_since_setup = 0;
+  }
+  // A hierarchy is only reused for the rows it was built on (the same unknowns in the same order
+  // on every rank; a stale hierarchy on shifted rows stalls the Krylov method). Collective, so
+  // every rank decides the same.
+  bool rebuild =
+      m.solves_since_setup == 0 || m.solves_since_setup >= std::max(1, m.params.amg_reuse_steps);
+  if (!rebuild) {
+    int other_rows = sys.row_key != m.row_key ? 1 : 0, any_other = 0;
+    MPI_Allreduce(&other_rows, &any_other, 1, MPI_INT, MPI_MAX, m.comm);
+    rebuild = any_other != 0;
+  }
   PetscLogEventBegin(events().setup, 0, 0, 0, 0);
+  check(KSPSetReusePreconditioner(m.ksp, rebuild ? PETSC_FALSE : PETSC_TRUE),
+        "KSPSetReusePreconditioner");
   check(KSPSetOperators(m.ksp, m.A, m.A), "KSPSetOperators");
   check(KSPSetUp(m.ksp), "KSPSetUp");
   PetscLogEventEnd(events().setup, 0, 0, 0, 0);
   double t2 = MPI_Wtime();
   st.setup_seconds = t2 - t1;
+  st.preconditioner_rebuilt = rebuild;
+  m.solves_since_setup = rebuild ? 1 : m.solves_since_setup + 1;
+  if (rebuild) m.row_key = sys.row_key;
 
-  PetscLogEventBegin(events().solve, 0, 0, 0, 0);
-  check(KSPSolve(m.ksp, m.b, m.x), "KSPSolve");
-  PetscLogEventEnd(events().solve, 0, 0, 0, 0);
-  st.solve_seconds = MPI_Wtime() - t2;
-
-  PetscInt its = 0;
-  check(KSPGetIterationNumber(m.ksp, &its), "KSPGetIterationNumber");
-  PetscReal rn = 0;
-  check(KSPGetResidualNorm(m.ksp, &rn), "KSPGetResidualNorm");
-  KSPConvergedReason reason;
-  check(KSPGetConvergedReason(m.ksp, &reason), "KSPGetConvergedReason");
-  KSPType kt = nullptr;
-  check(KSPGetType(m.ksp, &kt), "KSPGetType");
-  PC pc = nullptr;
-  check(KSPGetPC(m.ksp, &pc), "KSPGetPC");
-  PCType pt = nullptr;
-  check(PCGetType(pc, &pt), "PCGetType");
-  st.iterations = static_cast<int>(its);
-  st.residual_norm = static_cast<double>(rn);
-  st.reason = static_cast<int>(reason);
-  st.ksp_type = kt ? kt : "";
-  st.pc_type = pt ? pt : "";
-
-  const PetscScalar* ra = nullptr;
-  check(VecGetArrayRead(m.x, &ra), "VecGetArrayRead");
-  for (PetscInt i = 0; i < n; ++i) xsol[static_cast<std::size_t>(i)] = ra[i];
-  check(VecRestoreArrayRead(m.x, &ra), "VecRestoreArrayRead");
-  // GMRES and BiCGStab report a breakdown when the residual vanishes exactly (a zero right-hand
-  // side): that is convergence.
-  PetscReal bnorm = 0;  // only needed when KSP failed (the reason is the same on every rank)
-  if (reason < 0) check(VecNorm(m.b, NORM_2, &bnorm), "VecNorm");
-  if (reason == KSP_DIVERGED_BREAKDOWN && rn <= std::max(m.params.rtol * bnorm, m.params.atol))
-    st.reason = static_cast<int>(KSP_CONVERGED_ATOL);
-  else if (reason < 0)
-    throw RunError("PPE did not converge: KSP reason " + std::to_string(static_cast<int>(reason)) +
-                   " (" + KSPConvergedReasons[reason] + ") after " + std::to_string(its) +
-                   " iterations, residual norm " + fmt_g(rn) + " (right-hand side norm " +
-                   fmt_g(bnorm) + ")");
+  m.run_ksp(st, xsol);
   return st;
 }
 

@@ -19,7 +19,7 @@ if(TARGET sisph)
            COMMAND ${MPIEXEC_EXECUTABLE} -n 2 --oversubscribe $<TARGET_FILE:sisph> run
                    ${CMAKE_SOURCE_DIR}/inputs/dambreak_2d.yaml --out ${CMAKE_BINARY_DIR}/app_run_out
                    --set time.end=0.01 --set particles.spacing=0.05 -log_view -ppe_ksp_type gmres)
-  set_tests_properties(app_run_log_view PROPERTIES LABELS mpi
+  set_tests_properties(app_run_log_view PROPERTIES LABELS mpi PROCESSORS 2
     PASS_REGULAR_EXPRESSION "PPE solve.*-ppe_ksp_type gmres|PPE solve")
   foreach(mode kill ppe signal)
     add_test(NAME app_checkpoint_${mode}
@@ -36,4 +36,12 @@ if(TARGET sisph)
   add_test(NAME app_bad_scene_exit_2
            COMMAND sh -c "$<TARGET_FILE:sisph> check ${CMAKE_SOURCE_DIR}/inputs/dambreak_2d.yaml --set particles.spcing=1; test $? -eq 2")
   set_tests_properties(app_bad_scene_exit_2 PROPERTIES LABELS unit)
+endif()
+# The benchmark app writes one CSV row per run, at the size asked for (docs/performance.md).
+if(TARGET sisph_bench)
+  add_test(NAME app_bench
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/app_bench.sh $<TARGET_FILE:sisph_bench>
+                   "${MPIEXEC_EXECUTABLE} --oversubscribe" ${CMAKE_SOURCE_DIR}/inputs/dambreak_2d.yaml
+                   ${CMAKE_BINARY_DIR}/app_bench)
+  set_tests_properties(app_bench PROPERTIES LABELS mpi PROCESSORS 2 TIMEOUT 300)
 endif()

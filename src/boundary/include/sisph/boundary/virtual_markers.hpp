@@ -4,8 +4,9 @@
 /// Fluid values are interpolated at the marker, f_m = sum_j a_wj f_j over fluid particles j (owned
 /// or ghost) within the kernel support of x_m, with first-order consistent (moving least squares)
 /// weights, Shepard weights where the fluid around the marker is too sparse for them. From f_m:
-///   velocity  u_w = V_w + R (u_m - V_w),  R = -n n^T + (2 s - 1)(I - n n^T)
-///             (normal component mirrored: impermeable; tangential: s = 1 free slip, s = 0 no slip)
+///   velocity  u_w = V_r + R (u_m - V_r),  R = -n n^T + (2 s - 1)(I - n n^T)
+///             (normal component mirrored: impermeable; tangential: s = 1 free slip, s = 0 no slip;
+///             V_r = V_w, or for the predicted velocity V_w + dt ((g - A_w) . n) n)
 ///   pressure  p_w = p_m + rho0 (g - A_w) . (x_w - x_m)
 /// with V_w, A_w the wall's velocity and acceleration and n the surface normal into the fluid.
 /// The pressure relation was tried as a row of the PPE and is unstable (docs/method.md, step 6):
@@ -43,6 +44,13 @@ struct MarkerStencil {
   /// the free-surface test (sph/operators.hpp, free_surface).
   std::vector<std::uint8_t> dry;
   std::size_t markers_in_solid = 0;  ///< markers inside another wall (covered: inactive)
+  std::size_t n_walls = 0;  ///< surfaces [0, n_walls) are walls, the rest bodies (state_index)
+
+  /// Index of particle i's wall or body among the surfaces (walls first, then bodies).
+  [[nodiscard]] std::size_t state_index(Kind kind, std::int32_t tag) const {
+    return kind == Kind::Body ? n_walls + static_cast<std::size_t>(tag)
+                              : static_cast<std::size_t>(tag);
+  }
 
   [[nodiscard]] std::size_t n_rows() const { return offsets.size() - 1; }
 
@@ -69,6 +77,7 @@ MarkerStencil<D> build_marker_stencil(std::span<const Vec<D>> x, std::span<const
                                       double reach, MarkerInterpolation interp,
                                       double min_wetness = 0.5) {
   MarkerStencil<D> st;
+  st.n_walls = walls.shapes.size();
   st.offsets.reserve(n_owned + 1);
   st.marker.assign(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(n_owned));
   st.normal.assign(n_owned, Vec<D>::Zero());
@@ -105,12 +114,13 @@ MarkerStencil<D> build_marker_stencil(std::span<const Vec<D>> x, std::span<const
   std::vector<std::uint32_t> near;
   std::vector<double> w;
   for (std::size_t i = 0; i < n_owned; ++i) {
-    if (kind[i] != Kind::Fluid && tag[i] >= 0 &&
-        static_cast<std::size_t>(tag[i]) < walls.shapes.size()) {
+    // Walls' tags index walls.shapes, bodies' tags walls.bodies.
+    const std::size_t surface = st.state_index(kind[i], tag[i]);
+    if (kind[i] != Kind::Fluid && tag[i] >= 0 && surface < walls.size()) {
       // The nearest surface point whose marker is wet (a box's face towards the fluid).
       bool found = false;
       double wet = 0.0;
-      for (const auto& sp : walls.surface_candidates(static_cast<std::size_t>(tag[i]), x[i], eps)) {
+      for (const auto& sp : walls.surface_candidates(surface, x[i], eps)) {
         if ((sp.point - x[i]).norm() >= reach) break;
         const Vec<D> xm = 2.0 * sp.point - x[i];
         near.clear();
@@ -136,7 +146,8 @@ MarkerStencil<D> build_marker_stencil(std::span<const Vec<D>> x, std::span<const
         // A marker inside another wall (a tank's floor under a gate or a pier) is covered: no
         // fluid reaches that wall particle, its stencil would only catch fluid at the other
         // wall's edges.
-        const bool covered = walls.solid_at(xm, eps) >= 0;
+        const int in = walls.solid_at(xm, eps);
+        const bool covered = in >= 0 && static_cast<std::size_t>(in) != surface;
         if (covered) ++st.markers_in_solid;
         if (!covered) {
           // `wet` belongs to the last candidate tried; the marker kept may be another one.
@@ -188,34 +199,51 @@ MarkerStencil<D> build_marker_stencil(std::span<const Vec<D>> x, std::span<const
   return st;
 }
 
-/// Per-wall boundary data: its velocity, acceleration and slip ratio (indexed by particle tag).
+/// The motion of the surface each wall or body particle belongs to, at the particle: velocity
+/// V_w and acceleration A_w (a wall's translation; on a rigid body V + omega x r and
+/// A + alpha x r + omega x (omega x r), r from its centre of mass), and the surface's slip ratio.
+/// Indexed like the particles; the entries of fluid particles are not used.
 template <int D>
-struct WallState {
-  Vec<D> velocity = Vec<D>::Zero();
-  Vec<D> acceleration = Vec<D>::Zero();
-  double slip = 0.0;
+struct SurfaceMotion {
+  std::vector<Vec<D>> velocity;
+  std::vector<Vec<D>> acceleration;
+  std::vector<double> slip;
+
+  void resize(std::size_t n) {
+    velocity.assign(n, Vec<D>::Zero());
+    acceleration.assign(n, Vec<D>::Zero());
+    slip.assign(n, 0.0);
+  }
 };
 
 /// Velocity field with the wall entries of the owned particles replaced by their marker values:
-/// u_w = V_w + R (u_m - V_w) (V_w alone where the wall has no fluid at its marker).
+/// u_w = V_r + R (u_m - V_r) (V_w alone where the wall has no fluid at its marker), mirrored about
+/// the reference velocity V_r = V_w + kick ((g - A_w) . n) n. The viscous term at the start of the
+/// step passes kick = 0 (V_r = V_w); the divergence of the predicted field u* passes kick = dt: u*
+/// carries the body force's dt g, and the wall's pressure rows hold its normal part against the
+/// wall (the gradient rho0 (g - A_w) . n), whose correction takes V_r back to V_w. Fluid at rest
+/// then has div u* = 0 at the wall as everywhere else (docs/method.md, step 6). The tangential
+/// part of the body force is not held by the wall (it drives a channel flow), so the no-slip
+/// mirror stays about V_w.
 template <int D>
 void apply_marker_velocity(const MarkerStencil<D>& st, std::span<const Kind> kind,
-                           std::span<const std::int32_t> tag, std::span<const WallState<D>> state,
-                           std::span<Vec<D>> u) {
+                           const SurfaceMotion<D>& motion, std::span<Vec<D>> u,
+                           const Vec<D>& gravity = Vec<D>::Zero(), double kick = 0.0) {
   const auto uc = std::span<const Vec<D>>(u.data(), u.size());
   std::vector<Vec<D>> out(st.n_rows());
   for (std::size_t i = 0; i < st.n_rows(); ++i) {
     if (kind[i] == Kind::Fluid) continue;
-    const auto& ws = state[static_cast<std::size_t>(tag[i])];
+    const Vec<D>& V = motion.velocity[i];
     if (!st.active[i]) {
-      out[i] = ws.velocity;
+      out[i] = V;
       continue;
     }
-    const Vec<D> rel = st.interpolate(i, uc) - ws.velocity;
     const Vec<D>& n = st.normal[i];
+    const Vec<D> ref = V + kick * n.dot(gravity - motion.acceleration[i]) * n;
+    const Vec<D> rel = st.interpolate(i, uc) - ref;
     const double un = n.dot(rel);
     const Vec<D> tangential = rel - un * n;
-    out[i] = ws.velocity - un * n + (2.0 * ws.slip - 1.0) * tangential;
+    out[i] = ref - un * n + (2.0 * motion.slip[i] - 1.0) * tangential;
   }
   for (std::size_t i = 0; i < st.n_rows(); ++i)
     if (kind[i] != Kind::Fluid) u[i] = out[i];

@@ -23,6 +23,7 @@ struct SolveStats {
   double assembly_seconds = 0.0;
   double setup_seconds = 0.0;
   double solve_seconds = 0.0;
+  bool preconditioner_rebuilt = false;  ///< the preconditioner was set up for this solve
 };
 
 class PpeSolver {
@@ -37,6 +38,10 @@ class PpeSolver {
   /// Solves the system; x holds the initial guess of the local rows on entry and the solution on
   /// return. Throws RunError when KSP diverges or hits its iteration limit.
   SolveStats solve(const LinearSystem& sys, std::span<double> x);
+  /// Solves again with the operator and preconditioner of the last solve() and a new right-hand
+  /// side (the same local rows), x the initial guess on entry: a rigid-body coupling iteration
+  /// changes only the right-hand side. Throws RunError as solve().
+  SolveStats solve_again(std::span<const double> rhs, std::span<double> x);
 
  private:
   struct Impl;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "sisph/core/particles.hpp"
+#include "sisph/solver/body_coupling.hpp"
 #include "sisph/solver/scene.hpp"
 #include "sisph/solver/setup.hpp"
 
@@ -24,7 +25,7 @@ struct RunOptions {
 /// Wall seconds spent in each phase of the step (this rank).
 struct PhaseTimes {
   double neighbours = 0, halo = 0, predictor = 0, ppe_assembly = 0, ppe_setup = 0, ppe_solve = 0,
-         corrector = 0, probes = 0, output = 0;
+         corrector = 0, bodies = 0, probes = 0, output = 0;
 };
 
 /// Fluid particles found where they must never be, counted after every step (all ranks).
@@ -67,8 +68,13 @@ class Simulation {
   [[nodiscard]] ParticleCounts counts() const;
   [[nodiscard]] const PhaseTimes& phase_times() const;
   [[nodiscard]] const BoundaryCounts& boundary_counts() const;
+  /// The rigid bodies: their state, hydrodynamic load of the last step, angle, iterations.
+  [[nodiscard]] const BodyCoupling<D>& bodies() const;
   /// PPE iterations of every step so far.
   [[nodiscard]] const std::vector<int>& ppe_iterations() const;
+  /// Solves so far that set the PPE preconditioner up (fewer than the steps with
+  /// pressure.amg_reuse_steps > 1; since this run started, a restart counts anew).
+  [[nodiscard]] long ppe_setups() const;
   /// The KSP and PC types of the last solve.
   [[nodiscard]] std::string solver_description() const;
   /// Writes summary.json into the output folder (collective; rank 0 writes).
