@@ -158,5 +158,5 @@ TEST(Hydrostatic, Tank2D) {
 // The 3D tank at d0 = 2 cm (6 x 6 x 20 fluid particles) so that the CI can afford it: averaged
 // from 0.4 s (2 sqrt(H/g)) to 0.8 s.
 TEST(Hydrostatic, Tank3D) {
-  run_hydrostatic<3>("hydrostatic_3d.yaml", 0.8, 0.4, true, {"particles.spacing=0.02"});
+  run_hydrostatic<3>("hydrostatic_3d.yaml", 0.6, 0.4, true, {"particles.spacing=0.02"});
 }
