@@ -1,8 +1,6 @@
 # A fixed box (0.1 m x 0.06 m, faces on the particle lattice's mid-lines) submerged in the 2D
 # still-water tank: its hydrodynamic force is the buoyancy rho g V = 58.86 N/m upwards and its
 # torque zero (tests/validation/test_bodies.cpp; docs/validation.md, "Fixed submerged box").
-# Known limitation: the fluid under the box's bottom face (a "ceiling") starts to sink from
-# about 0.5 s and the tank breaks up after 1.7 s (docs/rigid-bodies.md), so the run ends at 0.5 s.
 name: fixed_box_2d
 dimension: 2
 domain: {min: [-0.05, -0.05], max: [0.45, 0.6]}

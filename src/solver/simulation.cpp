@@ -116,11 +116,11 @@ struct Simulation<D>::Impl {
   double d0, h, support, volume, rho0, n0;
   double lap_volume;   ///< V times the lattice normalisation of the Laplacian (docs/method.md)
   double grad_volume;  ///< V times the lattice normalisation of gradient and divergence
-  double repulsion_strength;                 ///< D of the wall repulsion [m^2/s^2]
-  double marker_reach;                       ///< wall particles deeper than this have no marker
-  WallSet<D> walls0;                         ///< wall geometry at t = 0 (indexed by particle tag)
-  BodyCoupling<D> coupling;                  ///< the rigid bodies (the same on every rank)
-  MarkerStencil<D> markers;  ///< virtual markers of this step (built with the neighbour list)
+  double repulsion_strength;  ///< D of the wall repulsion [m^2/s^2]
+  double marker_reach;        ///< wall particles deeper than this have no marker
+  WallSet<D> walls0;          ///< wall geometry at t = 0 (indexed by particle tag)
+  BodyCoupling<D> coupling;   ///< the rigid bodies (the same on every rank)
+  MarkerStencil<D> markers;   ///< virtual markers of this step (built with the neighbour list)
   BoundaryCounts boundary_counts;
   Vec<D> gravity;
   Particles<D> P;
@@ -247,8 +247,7 @@ struct Simulation<D>::Impl {
   }
 
   /// Field u with the owned wall entries from their markers, then refreshed on the ghosts.
-  void marker_velocity(std::vector<Vec<D>>& u, const SurfaceMotion<D>& motion,
-                       double kick = 0.0) {
+  void marker_velocity(std::vector<Vec<D>>& u, const SurfaceMotion<D>& motion, double kick = 0.0) {
     apply_marker_velocity<D>(markers, std::span<const Kind>(P.kind), motion, std::span<Vec<D>>(u),
                              gravity, kick);
     halo.gather(u);
@@ -688,7 +687,8 @@ struct Simulation<D>::Impl {
     row.insert(row.end(), vals.begin(), vals.end());
     probes_csv.row(row);
     if (coupling.size() == 0) return;
-    if (!bodies_csv.is_open()) bodies_csv = CsvWriter(options.out_dir / "bodies.csv", body_columns());
+    if (!bodies_csv.is_open())
+      bodies_csv = CsvWriter(options.out_dir / "bodies.csv", body_columns());
     for (std::size_t b = 0; b < coupling.size(); ++b) bodies_csv.row(body_row(b));
   }
 
@@ -701,9 +701,11 @@ struct Simulation<D>::Impl {
     for (int c = 0; c < D; ++c) cols.push_back(axes[c]);
     for (const char* c : {"qw", "qx", "qy", "qz", "angle_deg"}) cols.push_back(c);
     for (int c = 0; c < D; ++c) cols.push_back(std::string("v") + axes[c]);
-    for (int c = 3 - rigid::rotation_dofs<D>; c < 3; ++c) cols.push_back(std::string("w") + axes[c]);
+    for (int c = 3 - rigid::rotation_dofs<D>; c < 3; ++c)
+      cols.push_back(std::string("w") + axes[c]);
     for (int c = 0; c < D; ++c) cols.push_back(std::string("f") + axes[c]);
-    for (int c = 3 - rigid::rotation_dofs<D>; c < 3; ++c) cols.push_back(std::string("t") + axes[c]);
+    for (int c = 3 - rigid::rotation_dofs<D>; c < 3; ++c)
+      cols.push_back(std::string("t") + axes[c]);
     cols.push_back("iterations");
     return cols;
   }
@@ -790,6 +792,10 @@ struct Simulation<D>::Impl {
                      {"fluid_outside_domain_max", boundary_counts.fluid_outside_domain_max},
                      {"markers_in_solid_max", boundary_counts.markers_in_solid_max}};
     j["cfl_violations"] = {{"steps", cfl_violations}, {"worst_dt_over_limit", cfl_worst_ratio}};
+    if (coupling.size() > 0)
+      j["bodies"] = {{"count", coupling.size()},
+                     {"coupling_iterations_max", coupling.max_iterations_seen()},
+                     {"unconverged_steps", coupling.unconverged_steps()}};
     if (!restarted_from.empty()) j["restarted_from"] = restarted_from.string();
     j["provenance"] = {{"version", SISPH_VERSION},
                        {"git_commit", SISPH_GIT_COMMIT},

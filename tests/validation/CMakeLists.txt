@@ -20,7 +20,11 @@ add_test(NAME test_extremes_known_instabilities
 set_tests_properties(test_extremes_known_instabilities PROPERTIES LABELS long TIMEOUT 600)
 # Rigid bodies in still water: a fixed submerged box's buoyancy, a floating box at its draft.
 sisph_test(NAME test_bodies SOURCES test_bodies.cpp LIBS sisph::config sisph::solver
-           RANKS 2 LABELS validation TIMEOUT 1200)
+           RANKS 2 LABELS validation TIMEOUT 1200 ARGS --gtest_filter=-*Long*)
+add_test(NAME test_bodies_long
+         COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 --oversubscribe
+                 $<TARGET_FILE:test_bodies> --gtest_filter=*Long*)
+set_tests_properties(test_bodies_long PROPERTIES LABELS long PROCESSORS 2 TIMEOUT 1800)
 # Still water around a submerged box (the fluid under its bottom face).
 sisph_test(NAME test_submerged_box SOURCES test_submerged_box.cpp
            LIBS sisph::config sisph::solver LABELS validation TIMEOUT 600)

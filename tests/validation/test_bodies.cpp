@@ -4,8 +4,8 @@
 //   1 % of rho g V (times the box's width for the torque), on the ranks of the suite;
 // - a free box of density 0.5 rho_w released at rest at its draft (rho_b / rho_w) h floats there:
 //   draft within 5 % or 0.5 d0 of (rho_b / rho_w) h against the far-field surface, level within
-//   2 degrees, at every step to t = 1 s, with the coupling converged at every step and no fluid
-//   inside the box.
+//   2 degrees, at every step to t = 1 s (2 s in the long tier), with the coupling converged at
+//   every step and no fluid inside the box.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -49,8 +49,9 @@ TEST(Bodies, FixedSubmergedBoxFeelsItsBuoyancy) {
   fy /= n;
   tz /= n;
   if (comm_rank(MPI_COMM_WORLD) == 0)
-    std::printf("fixed box: F = (%.4f, %.4f) N/m against rho g V = %.4f (%+.3f %%), torque %.3e N\n",
-                fx, fy, buoyancy, 100.0 * (fy / buoyancy - 1.0), tz);
+    std::printf(
+        "fixed box: F = (%.4f, %.4f) N/m against rho g V = %.4f (%+.3f %%), torque %.3e N\n", fx,
+        fy, buoyancy, 100.0 * (fy / buoyancy - 1.0), tz);
   EXPECT_NEAR(fy, buoyancy, 0.03 * buoyancy);
   EXPECT_LT(std::abs(fx), 0.01 * buoyancy);
   EXPECT_LT(std::abs(tz), 0.01 * buoyancy * b.size[0]);
@@ -59,8 +60,8 @@ TEST(Bodies, FixedSubmergedBoxFeelsItsBuoyancy) {
   EXPECT_EQ(sim.bodies().body(0).state().position[1], b.position[1]);
 }
 
-TEST(Bodies, FloatingBoxStaysAtItsDraftAndLevel) {
-  const Scene s = scene("floating_box_2d.yaml");
+static void floating_box(double t_end) {
+  const Scene s = scene("floating_box_2d.yaml", {"time.end=" + std::to_string(t_end)});
   const auto& b = s.bodies[0];
   const double d0 = s.particles.spacing;
   const double h = b.size[1];
@@ -76,14 +77,15 @@ TEST(Bodies, FloatingBoxStaysAtItsDraftAndLevel) {
     const auto& body = sim.bodies().body(0);
     const double bottom = body.state().position[1] - 0.5 * h;
     worst_draft = std::max(worst_draft, std::abs(surface - bottom - draft));
-    worst_angle = std::max(worst_angle, std::abs(sim.bodies().flume_angle(0)) * 180.0 /
-                                            std::numbers::pi);
+    worst_angle =
+        std::max(worst_angle, std::abs(sim.bodies().flume_angle(0)) * 180.0 / std::numbers::pi);
     most_iterations = std::max(most_iterations, sim.bodies().last_iterations());
   }
   if (comm_rank(MPI_COMM_WORLD) == 0)
-    std::printf("floating box: worst draft error %.3e m (tolerance %.3e), worst angle %.3f deg, "
-                "at most %d coupling iterations a step\n",
-                worst_draft, tolerance, worst_angle, most_iterations);
+    std::printf(
+        "floating box: worst draft error %.3e m (tolerance %.3e), worst angle %.3f deg, "
+        "at most %d coupling iterations a step\n",
+        worst_draft, tolerance, worst_angle, most_iterations);
   EXPECT_LT(worst_draft, tolerance);
   EXPECT_LT(worst_angle, 2.0);
   EXPECT_EQ(sim.bodies().unconverged_steps(), 0);
@@ -91,3 +93,8 @@ TEST(Bodies, FloatingBoxStaysAtItsDraftAndLevel) {
   EXPECT_GT(most_iterations, 1);
   EXPECT_EQ(sim.boundary_counts().fluid_in_walls_max, 0);
 }
+
+TEST(Bodies, FloatingBoxStaysAtItsDraftAndLevel) { floating_box(1.0); }
+
+// The scene's full 2 s (the long tier).
+TEST(Bodies, LongFloatingBoxStaysAtItsDraftAndLevel) { floating_box(2.0); }

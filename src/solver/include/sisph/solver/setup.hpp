@@ -7,8 +7,8 @@
 
 #include <cstdint>
 
-#include "sisph/core/particles.hpp"
 #include "sisph/boundary/wall_geometry.hpp"
+#include "sisph/core/particles.hpp"
 #include "sisph/rigid/body.hpp"
 #include "sisph/rigid/shape.hpp"
 #include "sisph/solver/scene.hpp"
