@@ -28,3 +28,6 @@ set_tests_properties(test_bodies_long PROPERTIES LABELS long PROCESSORS 2 TIMEOU
 # Still water around a submerged box (the fluid under its bottom face).
 sisph_test(NAME test_submerged_box SOURCES test_submerged_box.cpp
            LIBS sisph::config sisph::solver LABELS validation TIMEOUT 600)
+# A moving body at 1 and 4 ranks: the same trajectory, the same body state on every rank.
+sisph_test(NAME test_body_ranks SOURCES test_body_ranks.cpp LIBS sisph::config sisph::solver
+           RANKS 4 LABELS validation TIMEOUT 900)

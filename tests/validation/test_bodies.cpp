@@ -5,7 +5,10 @@
 // - a free box of density 0.5 rho_w released at rest at its draft (rho_b / rho_w) h floats there:
 //   draft within 5 % or 0.5 d0 of (rho_b / rho_w) h against the far-field surface, level within
 //   2 degrees, at every step to t = 1 s (2 s in the long tier), with the coupling converged at
-//   every step and no fluid inside the box.
+//   every step and no fluid inside the box;
+// - a free box with the fluid's own density, fully submerged: the net force on it (hydrodynamic
+//   load plus weight), averaged over the run, below 1 % of its weight, and it stays where it was
+//   released (within 0.1 d0).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -95,6 +98,36 @@ static void floating_box(double t_end) {
 }
 
 TEST(Bodies, FloatingBoxStaysAtItsDraftAndLevel) { floating_box(1.0); }
+
+TEST(Bodies, NeutrallyBuoyantBoxFeelsNoNetForce) {
+  const Scene s = scene("fixed_box_2d.yaml", {"bodies.0.density=1000", "bodies.0.motion=free"});
+  const auto& b = s.bodies[0];
+  const double g = std::abs(s.fluid.gravity[1]);
+  const double weight = s.fluid.density * b.size[0] * b.size[1] * g;
+  Simulation<2> sim(MPI_COMM_WORLD, s, kQuiet);
+  double fx = 0.0, fy = 0.0, worst_shift = 0.0;
+  int n = 0;
+  while (sim.time() < s.time.end - 1e-9) {
+    sim.step();
+    const auto load = sim.bodies().hydrodynamic_load(0);
+    fx += load[0];
+    fy += load[1] - weight;
+    ++n;
+    const auto& x = sim.bodies().body(0).state().position;
+    worst_shift = std::max(worst_shift, std::hypot(x[0] - b.position[0], x[1] - b.position[1]));
+  }
+  fx /= n;
+  fy /= n;
+  if (comm_rank(MPI_COMM_WORLD) == 0)
+    std::printf(
+        "neutral box: mean net force (%.3e, %.3e) N/m against a weight of %.4f N/m (%.4f %%), "
+        "largest displacement %.3e m\n",
+        fx, fy, weight, 100.0 * std::hypot(fx, fy) / weight, worst_shift);
+  EXPECT_LT(std::hypot(fx, fy), 0.01 * weight);
+  EXPECT_LT(worst_shift, 0.1 * s.particles.spacing);
+  EXPECT_EQ(sim.bodies().unconverged_steps(), 0);
+  EXPECT_EQ(sim.boundary_counts().fluid_in_walls_max, 0);
+}
 
 // The scene's full 2 s (the long tier).
 TEST(Bodies, LongFloatingBoxStaysAtItsDraftAndLevel) { floating_box(2.0); }
