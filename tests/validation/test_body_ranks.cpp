@@ -35,8 +35,8 @@ std::vector<Sample> run(MPI_Comm comm, const Scene& s, long* differing_steps) {
   while (sim.time() < s.time.end - 1e-9) {
     sim.step();
     const auto& st = sim.bodies().body(0).state();
-    out.push_back({st.position[0], st.position[1],
-                   sim.bodies().flume_angle(0) * 180.0 / std::numbers::pi});
+    out.push_back(
+        {st.position[0], st.position[1], sim.bodies().flume_angle(0) * 180.0 / std::numbers::pi});
     if (differing_steps != nullptr) {
       std::vector<double> mine = sim.bodies().pack(), lo(mine.size()), hi(mine.size());
       MPI_Allreduce(mine.data(), lo.data(), static_cast<int>(mine.size()), MPI_DOUBLE, MPI_MIN,
@@ -65,8 +65,8 @@ TEST(BodyRanks, TrajectoryAgreesWithOneRankAndEveryRankHoldsTheSameBody) {
   ASSERT_EQ(serial.size(), parallel.size());
   double worst_centre = 0.0, worst_angle = 0.0, heave = 0.0;
   for (std::size_t i = 0; i < serial.size(); ++i) {
-    worst_centre = std::max(worst_centre, std::hypot(serial[i].x - parallel[i].x,
-                                                     serial[i].y - parallel[i].y));
+    worst_centre = std::max(worst_centre,
+                            std::hypot(serial[i].x - parallel[i].x, serial[i].y - parallel[i].y));
     worst_angle = std::max(worst_angle, std::abs(serial[i].angle_deg - parallel[i].angle_deg));
     heave = std::max(heave, std::abs(serial[i].y - serial[0].y));
   }
@@ -75,8 +75,7 @@ TEST(BodyRanks, TrajectoryAgreesWithOneRankAndEveryRankHoldsTheSameBody) {
         "released box over %zu steps: the body heaved %.3e m; 1 against %d "
         "ranks: centre within %.3e m, angle within %.3e deg; steps with differing body states "
         "across ranks: %ld\n",
-        serial.size(), heave, comm_size(MPI_COMM_WORLD), worst_centre, worst_angle,
-        differing);
+        serial.size(), heave, comm_size(MPI_COMM_WORLD), worst_centre, worst_angle, differing);
   // The body does move (the comparison is not of two bodies at rest) ...
   EXPECT_GT(heave, 0.5 * s.particles.spacing);
   // ... and the same way at either rank count.
