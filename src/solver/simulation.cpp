@@ -366,11 +366,15 @@ struct Simulation<D>::Impl {
                                 ? scene.pressure.free_surface_divergence
                                 : (D == 2 ? 1.5 : 2.4);
     {
-      // Wall particles out of the water (dry markers) do not stand in for fluid in the test.
+      // In 3D, wall particles out of the water (dry markers) do not stand in for fluid in the
+      // test: at a tank's vertical edge two walls fill what the air leaves empty. In 2D one wall
+      // does not (the threshold 1.5 holds there), and leaving them out flags splash particles
+      // next to the wall as surface through the 2D dam break's impact: its pressure peak rose to
+      // 94.9 kPa against the 58.9 kPa bound of tests/validation/test_extremes (docs/method.md).
       std::vector<std::uint8_t> fluid(n), dry(nall, 0);
       for (std::size_t i = 0; i < n; ++i) {
         fluid[i] = P.kind[i] == Kind::Fluid ? 1 : 0;
-        dry[i] = markers.dry[i];
+        if constexpr (D == 3) dry[i] = markers.dry[i];
       }
       halo.gather(dry);
       surface = sisph::free_surface<D>(nl, xsp, k, volume, n0, beta, divr_min,
