@@ -1,8 +1,9 @@
 // Exact wall geometry and virtual markers (boundary/wall_geometry.hpp, virtual_markers.hpp):
-// solids, nearest surface points and normals of boxes, tanks and cylinders; a marker behind a
-// tank corner is the point reflection through the corner; a box face whose mirror falls in
-// another wall is skipped; linear (MLS) marker weights reproduce a linear field exactly on a
-// truncated stencil; the slip-ratio velocity of a wall particle.
+// solids, nearest surface points and normals of boxes, tanks and cylinders (finite ones with their
+// ends); a marker behind a tank corner is the point reflection through the corner; a box face or
+// a pier's end whose mirror falls in another wall is skipped; linear (MLS) marker weights
+// reproduce a linear field exactly on a truncated stencil; the slip-ratio velocity of a wall
+// particle.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -55,6 +56,82 @@ TEST(WallGeometry, SolidsOfBoxTankAndCylinder) {
   ASSERT_EQ(cs.size(), 1U);
   EXPECT_NEAR((cs[0].point - Vec<3>(1.5, 1.0, 2.0)).norm(), 0.0, 1e-15);
   EXPECT_NEAR((cs[0].normal - Vec<3>::UnitX()).norm(), 0.0, 1e-15);
+}
+
+TEST(WallGeometry, FiniteCylinderHasItsEndsAsSurface) {
+  // A pier: radius 0.5 about (1, 1), z in [0, 1] (centre the middle of the solid).
+  WallShape<3> c;
+  c.type = WallShape<3>::Type::Cylinder;
+  c.centre = Vec<3>(1, 1, 0.5);
+  c.axis = Vec<3>::UnitZ();
+  c.radius = 0.5;
+  c.half_length = 0.5;
+  EXPECT_TRUE(c.inside_solid(Vec<3>(1.2, 1.2, 0.5)));
+  EXPECT_TRUE(c.inside_solid(Vec<3>(1.2, 1.2, 0.99)));
+  EXPECT_FALSE(c.inside_solid(Vec<3>(1.2, 1.2, 1.01)));        // above the top
+  EXPECT_FALSE(c.inside_solid(Vec<3>(1.2, 1.2, -0.01)));       // below the bottom
+  EXPECT_FALSE(c.inside_solid(Vec<3>(1.2, 1.2, 0.98), 0.05));  // within eps of the top
+  // Nearest first: the top (0.1 away), the side (0.2), the bottom (0.9).
+  const auto cs = c.surface_candidates(Vec<3>(1.3, 1.0, 0.9));
+  ASSERT_EQ(cs.size(), 3U);
+  EXPECT_NEAR((cs[0].point - Vec<3>(1.3, 1.0, 1.0)).norm(), 0.0, 1e-15);
+  EXPECT_NEAR((cs[0].normal - Vec<3>::UnitZ()).norm(), 0.0, 1e-15);
+  EXPECT_NEAR((cs[1].point - Vec<3>(1.5, 1.0, 0.9)).norm(), 0.0, 1e-15);
+  EXPECT_NEAR((cs[1].normal - Vec<3>::UnitX()).norm(), 0.0, 1e-15);
+  EXPECT_NEAR((cs[2].point - Vec<3>(1.3, 1.0, 0.0)).norm(), 0.0, 1e-15);
+  EXPECT_NEAR((cs[2].normal + Vec<3>::UnitZ()).norm(), 0.0, 1e-15);
+  // The ends move with the cylinder.
+  const auto up = c.translated(Vec<3>(0, 0, 1));
+  EXPECT_TRUE(up.inside_solid(Vec<3>(1, 1, 1.5)));
+  EXPECT_FALSE(up.inside_solid(Vec<3>(1, 1, 0.5)));
+  // A point on the axis has no side candidate: the ends only.
+  EXPECT_EQ(c.surface_candidates(Vec<3>(1, 1, 0.3)).size(), 2U);
+  // A disc (2D): one candidate, none at its centre.
+  WallShape<2> d;
+  d.type = WallShape<2>::Type::Cylinder;
+  d.centre = Vec<2>(0.2, 0.2);
+  d.radius = 0.05;
+  EXPECT_TRUE(d.inside_solid(Vec<2>(0.2, 0.24)));
+  EXPECT_FALSE(d.inside_solid(Vec<2>(0.2, 0.26)));
+  const auto ds = d.surface_candidates(Vec<2>(0.23, 0.2));
+  ASSERT_EQ(ds.size(), 1U);
+  EXPECT_NEAR((ds[0].point - Vec<2>(0.25, 0.2)).norm(), 0.0, 1e-15);
+  EXPECT_TRUE(d.surface_candidates(Vec<2>(0.2, 0.2)).empty());
+}
+
+TEST(WallGeometry, PierOnAFloorMirrorsIntoTheWater) {
+  // A tank (floor at z = 0, 0.1 thick) and a pier standing on the floor, rising above the water
+  // to z = 1.
+  WallSet<3> set;
+  WallShape<3> t;
+  t.type = WallShape<3>::Type::Tank;
+  t.lo = Vec<3>(0, 0, 0);
+  t.hi = Vec<3>(2, 2, 2);
+  t.thickness = 0.1;
+  set.shapes.push_back(t);
+  WallShape<3> c;
+  c.type = WallShape<3>::Type::Cylinder;
+  c.centre = Vec<3>(1, 1, 0.5);
+  c.axis = Vec<3>::UnitZ();
+  c.radius = 0.3;
+  c.half_length = 0.5;
+  set.shapes.push_back(c);
+  // A pier particle next to the floor: its bottom end is nearest, but the mirror across it lies
+  // in the floor, so the side (towards the water) is taken.
+  const Vec<3> w(1.25, 1.0, 0.02);
+  const auto cs = set.surface_candidates(1, w, 1e-12);
+  ASSERT_FALSE(cs.empty());
+  EXPECT_NEAR((cs[0].normal - Vec<3>::UnitX()).norm(), 0.0, 1e-15);
+  EXPECT_EQ(set.solid_at(2.0 * cs[0].point - w), -1);
+  // Water above the pier's top is not in a solid; the pier is, the floor under it is the tank's.
+  EXPECT_EQ(set.solid_at(Vec<3>(1, 1, 1.2)), -1);
+  EXPECT_EQ(set.solid_at(Vec<3>(1, 1, 0.5)), 1);
+  EXPECT_EQ(set.solid_at(Vec<3>(1, 1, -0.05)), 0);
+  // A particle under the pier's top takes the top (its mirror is in the air or water above).
+  const Vec<3> top(1.05, 1.0, 0.97);
+  const auto ct = set.surface_candidates(1, top, 1e-12);
+  ASSERT_FALSE(ct.empty());
+  EXPECT_NEAR((ct[0].normal - Vec<3>::UnitZ()).norm(), 0.0, 1e-15);
 }
 
 TEST(WallGeometry, TankCornerMarkerIsThePointReflection) {

@@ -5,7 +5,8 @@
 ///   tank:     a container whose fluid side is the inner box [lo, hi] (open at the top along the
 ///             last axis unless closed); the solid is the shell `thickness` thick outside it.
 ///   cylinder: a solid circular cylinder (a disc in 2D) of `radius` about `centre`, along `axis`
-///             in 3D (infinite along it).
+///             in 3D, spanning `half_length` either side of `centre` along it (infinite by
+///             default); its surface is the curved side and, when finite, the two flat ends.
 /// Along periodic axes boxes and tanks have no extent (they span the periodic box).
 #include <algorithm>
 #include <array>
@@ -38,6 +39,8 @@ struct WallShape {
   Vec<D> centre = Vec<D>::Zero();                   ///< cylinder
   Vec<D> axis = Vec<D>::UnitX();                    ///< cylinder (3D), unit
   double radius = 0.0;                              ///< cylinder
+  /// Cylinder (3D): half its length along `axis`, about `centre` (the middle of the solid).
+  double half_length = std::numeric_limits<double>::infinity();
   std::array<bool, 3> periodic{false, false, false};
 
   [[nodiscard]] WallShape translated(const Vec<D>& d) const {
@@ -71,14 +74,15 @@ struct WallShape {
         return in_shell && behind_face;
       }
       case Type::Cylinder:
-        return radial(x).norm() < radius - eps;
+        return radial(x).norm() < radius - eps && std::abs(axial(x)) < half_length - eps;
     }
     return false;
   }
 
   /// Surface points of the solid near a point x inside it (a wall particle), nearest first, with
-  /// the normals into the fluid: for a box the foot on each face, for a tank and a cylinder the
-  /// nearest point. The caller picks the first whose mirror lies in the fluid.
+  /// the normals into the fluid: for a box the foot on each face, for a tank the nearest point,
+  /// for a cylinder the nearest point of its side and (finite in 3D) the foot on each end. The
+  /// caller picks the first whose mirror lies in the fluid.
   [[nodiscard]] std::vector<SurfacePoint<D>> surface_candidates(const Vec<D>& x) const {
     std::vector<SurfacePoint<D>> out;
     switch (type) {
@@ -119,13 +123,27 @@ struct WallShape {
         break;
       }
       case Type::Cylinder: {
+        // (distance, candidate): the side, then the ends of a finite cylinder.
+        std::vector<std::pair<double, SurfacePoint<D>>> c;
         const Vec<D> r = radial(x);
         const double n = r.norm();
         if (n > 0.0) {
           SurfacePoint<D> s{x, r / n};
           s.point = x + (radius - n) * s.normal;
-          out.push_back(s);
+          c.emplace_back(std::abs(radius - n), s);
         }
+        if constexpr (D == 3) {
+          if (std::isfinite(half_length)) {
+            const double a = axial(x);
+            c.emplace_back(std::abs(half_length - a),
+                           SurfacePoint<D>{x + (half_length - a) * axis, axis});
+            c.emplace_back(std::abs(half_length + a),
+                           SurfacePoint<D>{x - (half_length + a) * axis, -axis});
+          }
+        }
+        std::stable_sort(c.begin(), c.end(),
+                         [](const auto& p, const auto& q) { return p.first < q.first; });
+        for (const auto& e : c) out.push_back(e.second);
         break;
       }
     }
@@ -138,6 +156,11 @@ struct WallShape {
     Vec<D> r = x - centre;
     if constexpr (D == 3) r -= r.dot(axis) * axis;
     return r;
+  }
+  /// Coordinate of x - centre along the axis (0 in 2D).
+  [[nodiscard]] double axial(const Vec<D>& x) const {
+    if constexpr (D == 3) return (x - centre).dot(axis);
+    return 0.0;
   }
 };
 
