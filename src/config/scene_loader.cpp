@@ -104,6 +104,10 @@ constexpr auto kSchema = std::to_array<SchemaEntry>({
     {"geometry.walls.#.max", Shape::Vector},
     {"geometry.walls.#.layers", Shape::Scalar},
     {"geometry.walls.#.open_top", Shape::Scalar},
+    {"geometry.walls.#.centre", Shape::Vector},
+    {"geometry.walls.#.radius", Shape::Scalar},
+    {"geometry.walls.#.axis", Shape::Scalar},
+    {"geometry.walls.#.extent", Shape::Vector},
     {"geometry.walls.#.slip", Shape::Scalar},
     {"geometry.walls.#.motion", Shape::Map},
     {"geometry.walls.#.motion.type", Shape::Scalar},
@@ -307,6 +311,7 @@ constexpr auto kPcTypes = std::to_array<Choice<std::string_view>>({
 constexpr auto kWallTypes = std::to_array<Choice<WallSpec::Type>>({
     {"box", WallSpec::Type::Box},
     {"tank", WallSpec::Type::Tank},
+    {"cylinder", WallSpec::Type::Cylinder},
 });
 constexpr auto kMotionTypes = std::to_array<Choice<WallMotion::Type>>({
     {"fixed", WallMotion::Type::Fixed},
@@ -866,6 +871,69 @@ void read_output(const Reader& r, const MapView& root, Scene& s) {
   s.output.checkpoint_interval = m->number("checkpoint_interval", 0.0, kNonNegative);
 }
 
+/// A cylinder wall: a disc of `radius` about `centre` in 2D; in 3D a solid cylinder along `axis`
+/// (default z, the vertical) spanning `extent` [lo, hi] along it, `centre` a point on the axis.
+WallSpec read_cylinder_wall(const Reader& r, const MapView& m, const Scene& s) {
+  const int dim = s.dimension;
+  WallSpec wall;
+  wall.type = WallSpec::Type::Cylinder;
+  if (dim == 2) {
+    constexpr auto keys =
+        std::to_array<std::string_view>({"type", "centre", "radius", "slip", "motion"});
+    m.restrict_to(keys, "a 'cylinder' wall in 2D");
+  } else {
+    constexpr auto keys = std::to_array<std::string_view>(
+        {"type", "centre", "radius", "axis", "extent", "slip", "motion"});
+    m.restrict_to(keys, "a 'cylinder' wall");
+  }
+  const Item centre = m.need("centre");
+  wall.centre = r.vector(centre, dim);
+  const Item radius = m.need("radius");
+  wall.radius = r.number(radius, kPositive);
+  const double d0 = s.particles.spacing;
+  if (wall.radius < d0)
+    r.fail(radius, "a cylinder's radius must be at least the particle spacing " + fmt(d0) +
+                       ", got " + fmt(wall.radius));
+  const int axis = dim == 3 ? m.choice("axis", kComponents, 2) : 2;
+  wall.cylinder_axis = axis;
+  std::optional<Item> extent;
+  if (dim == 3) {
+    extent = m.need("extent");
+    if (!extent->node.IsSequence())
+      r.fail(*extent, "expected a list of 2 numbers [lo, hi] (the span along the axis), got " +
+                          describe(extent->node));
+    const auto ends = r.list(*extent);
+    if (ends.size() != 2)
+      r.fail(*extent, "expected 2 numbers [lo, hi] (the span along the axis), got " +
+                          std::to_string(ends.size()));
+    wall.extent = {r.number(ends[0]), r.number(ends[1])};
+    if (!(wall.extent[0] < wall.extent[1]))
+      r.fail(*extent, "hi = " + fmt(wall.extent[1]) + " is not greater than lo = " +
+                          fmt(wall.extent[0]) + " (a cylinder needs lo < hi)");
+    const double c = wall.centre[axis];
+    if (c < wall.extent[0] || c > wall.extent[1])
+      r.fail(centre, std::string(kAxis[axis]) + " = " + fmt(c) +
+                         " lies outside the cylinder's extent [" + fmt(wall.extent[0]) + ", " +
+                         fmt(wall.extent[1]) + "] (the centre is a point on its axis)");
+  }
+  // The whole solid in the domain: centre +- radius across the axis, the extent along it.
+  for (int d = 0; d < dim; ++d) {
+    const bool along = dim == 3 && d == axis;
+    const double lo = along ? wall.extent[0] : wall.centre[d] - wall.radius;
+    const double hi = along ? wall.extent[1] : wall.centre[d] + wall.radius;
+    const char* what = along ? "extent" : "centre +- radius";
+    for (const double v : {lo, hi})
+      if (v < s.domain.lo[d] || v > s.domain.hi[d])
+        r.fail(along ? *extent : radius,
+               "the cylinder reaches " + std::string(kAxis[d]) + " = " + fmt(v) + " (" + what +
+                   "), outside the domain, whose " + kAxis[d] + " range is [" +
+                   fmt(s.domain.lo[d]) + ", " + fmt(s.domain.hi[d]) + "]");
+  }
+  wall.slip = m.number("slip", 0.0, kUnit);
+  wall.motion = read_motion(r, m, s);
+  return wall;
+}
+
 void read_geometry(const Reader& r, const MapView& root, Scene& s) {
   const int dim = s.dimension;
   const MapView g(r, root.need("geometry"));
@@ -895,10 +963,18 @@ void read_geometry(const Reader& r, const MapView& root, Scene& s) {
       m.allow_schema("geometry.walls.#");
       WallSpec wall;
       wall.type = r.choice(m.need("type"), kWallTypes);
+      if (wall.type == WallSpec::Type::Cylinder) {
+        s.walls.push_back(read_cylinder_wall(r, m, s));
+        continue;
+      }
       if (wall.type == WallSpec::Type::Box) {
         constexpr auto keys =
             std::to_array<std::string_view>({"type", "min", "max", "slip", "motion"});
         m.restrict_to(keys, "a 'box' wall");
+      } else {
+        constexpr auto keys = std::to_array<std::string_view>(
+            {"type", "min", "max", "layers", "open_top", "slip", "motion"});
+        m.restrict_to(keys, "a 'tank' wall");
       }
       wall.min = r.vector(m.need("min"), dim);
       const Item max_item = m.need("max");
@@ -1425,8 +1501,17 @@ std::string scene_to_yaml(const Scene& s) {
   o << "  walls:" << (s.walls.empty() ? " []" : "") << "\n";
   for (const auto& w : s.walls) {
     o << "    - type: " << name_of(kWallTypes, w.type) << "\n";
-    o << "      min: " << vec(w.min, dim) << "\n";
-    o << "      max: " << vec(w.max, dim) << "\n";
+    if (w.type == WallSpec::Type::Cylinder) {
+      o << "      centre: " << vec(w.centre, dim) << "\n";
+      o << "      radius: " << fmt(w.radius) << "\n";
+      if (dim == 3) {
+        o << "      axis: " << name_of(kComponents, w.cylinder_axis) << "\n";
+        o << "      extent: [" << fmt(w.extent[0]) << ", " << fmt(w.extent[1]) << "]\n";
+      }
+    } else {
+      o << "      min: " << vec(w.min, dim) << "\n";
+      o << "      max: " << vec(w.max, dim) << "\n";
+    }
     if (w.type == WallSpec::Type::Tank) {
       o << "      layers: " << w.layers << "\n";
       o << "      open_top: " << yes_no(w.open_top) << "\n";

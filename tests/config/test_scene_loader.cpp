@@ -137,6 +137,10 @@ void expect_same(const Scene& a, const Scene& b) {
     EXPECT_EQ(a.walls[i].layers, b.walls[i].layers) << "wall " << i;
     EXPECT_EQ(a.walls[i].open_top, b.walls[i].open_top) << "wall " << i;
     EXPECT_EQ(a.walls[i].slip, b.walls[i].slip) << "wall " << i;
+    EXPECT_EQ(a.walls[i].centre, b.walls[i].centre) << "wall " << i;
+    EXPECT_EQ(a.walls[i].radius, b.walls[i].radius) << "wall " << i;
+    EXPECT_EQ(a.walls[i].cylinder_axis, b.walls[i].cylinder_axis) << "wall " << i;
+    EXPECT_EQ(a.walls[i].extent, b.walls[i].extent) << "wall " << i;
     const auto &ma = a.walls[i].motion, &mb = b.walls[i].motion;
     EXPECT_EQ(ma.type, mb.type) << "wall " << i;
     EXPECT_EQ(ma.velocity, mb.velocity) << "wall " << i;
@@ -235,7 +239,7 @@ TEST(SceneLoader, FullExampleHasEveryValueItGives) {
   EXPECT_EQ(s.fluid_blocks[0].min, (Vec3{0, 0, 0}));
   EXPECT_EQ(s.fluid_blocks[0].max, (Vec3{1, 2, 0}));
   EXPECT_EQ(s.fluid_blocks[0].velocity, (Vec3{0.5, 0, 0}));
-  ASSERT_EQ(s.walls.size(), 4U);
+  ASSERT_EQ(s.walls.size(), 5U);
   EXPECT_EQ(s.walls[0].type, WallSpec::Type::Tank);
   EXPECT_EQ(s.walls[0].min, (Vec3{0, 0, 0}));
   EXPECT_EQ(s.walls[0].max, (Vec3{4, 2.8, 0}));
@@ -256,6 +260,11 @@ TEST(SceneLoader, FullExampleHasEveryValueItGives) {
   EXPECT_EQ(s.walls[2].motion.acceleration, 9.81);
   EXPECT_EQ(s.walls[3].motion.type, WallMotion::Type::Velocity);
   EXPECT_EQ(s.walls[3].motion.velocity, (std::array<double, 3>{-0.1, 0, 0}));
+  EXPECT_EQ(s.walls[4].type, WallSpec::Type::Cylinder);
+  EXPECT_EQ(s.walls[4].centre, (Vec3{2.5, 0.3, 0}));
+  EXPECT_EQ(s.walls[4].radius, 0.1);
+  EXPECT_EQ(s.walls[4].slip, 0.5);
+  EXPECT_EQ(s.walls[4].motion.type, WallMotion::Type::Fixed);
   EXPECT_EQ(s.boundary.interpolation, MarkerInterpolation::Shepard);
   EXPECT_FALSE(s.boundary.repulsion);
   ASSERT_EQ(s.probes.size(), 4U);
@@ -358,6 +367,14 @@ TEST(SceneLoader, RoundTripIsExactForAwkwardValues) {
   s.walls.push_back(
       {WallSpec::Type::Tank, {0.01, 0.01, 0.01}, {0.9, 0.9, 0.9}, 7, false, 0.65, fall});
   s.walls.push_back({WallSpec::Type::Box, {0.2, 0.2, 0.2}, {0.3, 0.3, 0.3}, 3, true, 1.0, table});
+  WallSpec post;
+  post.type = WallSpec::Type::Cylinder;
+  post.centre = {0.4, 1.0 / 3.0, 0.5};
+  post.radius = 0.1 + 1e-17;
+  post.cylinder_axis = 1;
+  post.extent = {-1e-300, 1.5};
+  post.slip = 0.25;
+  s.walls.push_back(post);
   s.boundary.interpolation = MarkerInterpolation::Shepard;
   s.boundary.repulsion = false;
   BodySpec girder;
@@ -471,6 +488,54 @@ probes:
   EXPECT_FALSE(s.walls[0].open_top);
   EXPECT_EQ(s.probes[0].origin, 0.0);  // front origin defaults to 0
   EXPECT_EQ(s.probes[1].x, 0.5);
+}
+
+TEST(SceneLoader, CylinderWalls) {
+  // 2D: a disc; 3D: a pier along z by default, or along another axis, spanning its extent.
+  const Scene s2 = parse_scene(std::string(kMinimal2D) + R"(
+  walls:
+    - {type: cylinder, centre: [0.7, 0.2], radius: 0.05, slip: 0.5}
+)",
+                               "s.yaml");
+  ASSERT_EQ(s2.walls.size(), 1U);
+  EXPECT_EQ(s2.walls[0].type, WallSpec::Type::Cylinder);
+  EXPECT_EQ(s2.walls[0].centre, (Vec3{0.7, 0.2, 0}));
+  EXPECT_EQ(s2.walls[0].radius, 0.05);
+  EXPECT_EQ(s2.walls[0].slip, 0.5);
+  const Scene s3 = parse_scene(std::string(kMinimal3D) + R"(
+  walls:
+    - {type: cylinder, centre: [0.7, 1.0, 0], radius: 0.1, extent: [0, 2.5]}
+    - {type: cylinder, centre: [0.5, 1.0, 1.0], radius: 0.2, axis: x, extent: [0.1, 0.9],
+       motion: {type: velocity, velocity: [0, 0.1, 0]}}
+)",
+                               "s.yaml");
+  ASSERT_EQ(s3.walls.size(), 2U);
+  EXPECT_EQ(s3.walls[0].cylinder_axis, 2);
+  EXPECT_EQ(s3.walls[0].extent, (std::array<double, 2>{0, 2.5}));
+  EXPECT_EQ(s3.walls[1].cylinder_axis, 0);
+  EXPECT_EQ(s3.walls[1].extent, (std::array<double, 2>{0.1, 0.9}));
+  EXPECT_EQ(s3.walls[1].motion.type, WallMotion::Type::Velocity);
+  expect_round_trip(s2);
+  expect_round_trip(s3);
+  // The centre is a point on the axis, within the extent.
+  EXPECT_EQ(error_of([] {
+              (void)parse_scene(std::string(kMinimal3D) + R"(
+  walls:
+    - {type: cylinder, centre: [0.7, 1.0, 2.8], radius: 0.1, extent: [0, 2.5]}
+)",
+                                "s.yaml");
+            }),
+            "s.yaml:11: geometry.walls.0.centre: z = 2.8 lies outside the cylinder's extent [0, "
+            "2.5] (the centre is a point on its axis)");
+  // The radius is checked against the spacing as overridden.
+  EXPECT_NE(error_of([] {
+              (void)parse_scene(std::string(kMinimal2D) + R"(
+  walls:
+    - {type: cylinder, centre: [0.7, 0.2], radius: 0.05}
+)",
+                                "s.yaml", {"particles.spacing=0.06"});
+            }).find("at least the particle spacing 0.06"),
+            std::string::npos);
 }
 
 // ---------------------------------------------------------------------------------------------

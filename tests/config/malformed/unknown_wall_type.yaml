@@ -1,4 +1,4 @@
-# expect: geometry.walls.0.type: unknown value 'cylinder'
+# expect: geometry.walls.0.type: unknown value 'sphere' (expected one of: box, tank, cylinder)
 dimension: 2
 domain:
   min: [0, 0]
@@ -12,6 +12,6 @@ geometry:
     - min: [0, 0]
       max: [0.5, 0.5]
   walls:
-    - type: cylinder  # <- error
+    - type: sphere  # <- error
       min: [0, 0]
       max: [1, 1]

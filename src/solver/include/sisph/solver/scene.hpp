@@ -81,17 +81,24 @@ struct FluidBlock {
 
 /// A wall made of layers of particles. `box`: a solid block filling [min, max]. `tank`: a container
 /// whose inner (wetted) faces are [min, max], with `layers` particle layers outside each face, the
-/// top face (along gravity's opposite, the last axis) left open unless open_top is false. The wall
-/// moves rigidly with `motion`; `slip` is its slip ratio (1 free slip, 0 no slip).
+/// top face (along gravity's opposite, the last axis) left open unless open_top is false.
+/// `cylinder`: a solid circular cylinder of `radius` about `centre` (a disc in 2D); in 3D along
+/// `cylinder_axis`, spanning `extent` [lo, hi] along it (`centre` is a point on the axis), filled
+/// with particles on the first fluid block's lattice. The wall moves rigidly with `motion`; `slip`
+/// is its slip ratio (1 free slip, 0 no slip).
 struct WallSpec {
-  enum class Type { Box, Tank };
+  enum class Type { Box, Tank, Cylinder };
   Type type = Type::Box;
-  Vec3 min{0, 0, 0};
-  Vec3 max{0, 0, 0};
-  int layers = 3;
-  bool open_top = true;
+  Vec3 min{0, 0, 0};     ///< box, tank
+  Vec3 max{0, 0, 0};     ///< box, tank
+  int layers = 3;        ///< tank
+  bool open_top = true;  ///< tank
   double slip = 0.0;
   WallMotion motion;
+  Vec3 centre{0, 0, 0};                ///< cylinder
+  double radius = 0.0;                 ///< cylinder
+  int cylinder_axis = 2;               ///< cylinder (3D): 0, 1, 2 = x, y, z
+  std::array<double, 2> extent{0, 0};  ///< cylinder (3D): [lo, hi] along its axis
 };
 
 /// How walls act on the fluid: velocities from the virtual markers (boundary/virtual_markers.hpp),

@@ -1,0 +1,13 @@
+# expect: geometry.walls.0.axis: not a key of a 'cylinder' wall in 2D
+dimension: 2
+domain: {min: [0, 0], max: [1, 1]}
+particles: {spacing: 0.05}
+time: {end: 0.1}
+geometry:
+  fluid:
+    - {min: [0, 0], max: [1, 0.5]}
+  walls:
+    - type: cylinder
+      centre: [0.5, 0.3]
+      radius: 0.1
+      axis: z  # <- error
