@@ -38,6 +38,58 @@ bool inside(const Vec3& lo, const Vec3& hi, const double* p, int d, double eps) 
   return true;
 }
 
+/// Does a tank's particle shell (its layers outside the inner faces [lo, hi], open at the top
+/// unless closed) hold p? Behind a face by more than eps, within the outer faces up to eps.
+template <int D>
+bool in_tank_shell(const WallSpec& ws, const Vec<D>& p, double d0, double eps) {
+  const double t = ws.layers * d0;
+  bool behind = false;
+  for (int k = 0; k < D; ++k) {
+    const bool open = ws.open_top && k == D - 1;
+    if (p[k] < ws.min[k] - t - eps || (!open && p[k] > ws.max[k] + t + eps)) return false;
+    if (p[k] < ws.min[k] - eps || (!open && p[k] > ws.max[k] + eps)) behind = true;
+  }
+  return behind;
+}
+
+/// The exact geometry of a scene wall at t = 0.
+template <int D>
+WallShape<D> wall_shape(const Scene& scene, const WallSpec& w) {
+  WallShape<D> s;
+  s.periodic = scene.domain.periodic;
+  if (w.type == WallSpec::Type::Cylinder) {
+    s.type = WallShape<D>::Type::Cylinder;
+    s.centre = to_vec<D>(w.centre);
+    s.radius = w.radius;
+    if constexpr (D == 3) {
+      // centre: the middle of the solid along its axis.
+      const int a = w.cylinder_axis;
+      s.axis = Vec<3>::Unit(a);
+      s.centre[a] = 0.5 * (w.extent[0] + w.extent[1]);
+      s.half_length = 0.5 * (w.extent[1] - w.extent[0]);
+    }
+    return s;
+  }
+  s.type = w.type == WallSpec::Type::Box ? WallShape<D>::Type::Box : WallShape<D>::Type::Tank;
+  s.lo = to_vec<D>(w.min);
+  s.hi = to_vec<D>(w.max);
+  s.thickness = w.layers * scene.particles.spacing;
+  s.open_top = w.open_top;
+  return s;
+}
+
+/// The lattice of spacing d0 through `origin` (points at origin + (i + 1/2) d0) over the smallest
+/// box of whole cells holding [lo, hi].
+template <int D>
+Lattice<D> lattice_over(const Vec<D>& origin, const Vec<D>& lo, const Vec<D>& hi, double d0) {
+  Vec<D> a, b;
+  for (int k = 0; k < D; ++k) {
+    a[k] = origin[k] + std::floor((lo[k] - origin[k]) / d0) * d0;
+    b[k] = origin[k] + std::ceil((hi[k] - origin[k]) / d0) * d0;
+  }
+  return Lattice<D>(a, b, d0);
+}
+
 }  // namespace
 
 template <int D>
@@ -62,9 +114,20 @@ Particles<D> generate_particles(MPI_Comm comm, const Scene& scene) {
   const double eps = 1e-9 * d0;
   std::vector<rigid::Shape<D>> body_shapes;
   for (const auto& b : scene.bodies) body_shapes.push_back(body_shape<D>(b));
+  std::vector<WallShape<D>> shapes;
+  for (const auto& w : scene.walls) shapes.push_back(wall_shape<D>(scene, w));
+  // A cylinder's particles: the lattice points in its solid or on its surface (up to eps), so
+  // that every fluid particle starts strictly outside it (a lattice point can lie on the surface
+  // exactly, when the radius is a lattice distance from the centre).
+  auto in_cylinder = [&](std::size_t w, const Vec<D>& p) {
+    return scene.walls[w].type == WallSpec::Type::Cylinder && shapes[w].inside_solid(p, -eps);
+  };
   auto in_wall_box = [&](const Vec<D>& p) {
-    for (const auto& w : scene.walls)
-      if (w.type == WallSpec::Type::Box && inside(w.min, w.max, p.data(), D, -eps)) return true;
+    for (std::size_t w = 0; w < scene.walls.size(); ++w) {
+      const auto& ws = scene.walls[w];
+      if (ws.type == WallSpec::Type::Box && inside(ws.min, ws.max, p.data(), D, -eps)) return true;
+      if (in_cylinder(w, p)) return true;
+    }
     for (std::size_t b = 0; b < scene.bodies.size(); ++b)
       if (rigid::inside(body_shapes[b], body_frame<D>(scene.bodies[b], p))) return true;
     return false;
@@ -82,6 +145,34 @@ Particles<D> generate_particles(MPI_Comm comm, const Scene& scene) {
     if (ws.type == WallSpec::Type::Box) {
       emit_lattice(Lattice<D>(lo, hi, d0), Kind::Wall, static_cast<std::int32_t>(w), v0,
                    [](const Vec<D>&) { return true; });
+    } else if (ws.type == WallSpec::Type::Cylinder) {
+      // On the first fluid block's lattice over the cylinder's bounding box. A point another wall
+      // already fills (a box, a tank's layers: the part of a pier below a tank's floor) or an
+      // earlier cylinder is left to that wall, so no two wall particles coincide.
+      const auto& sh = shapes[w];
+      Vec<D> blo = sh.centre.array() - sh.radius, bhi = sh.centre.array() + sh.radius;
+      if constexpr (D == 3) {
+        blo[ws.cylinder_axis] = ws.extent[0];
+        bhi[ws.cylinder_axis] = ws.extent[1];
+      }
+      const Vec<D> origin =
+          to_vec<D>(scene.fluid_blocks.empty() ? scene.domain.lo : scene.fluid_blocks.front().min);
+      emit_lattice(
+          lattice_over<D>(origin, blo, bhi, d0), Kind::Wall, static_cast<std::int32_t>(w), v0,
+          [&](const Vec<D>& p) {
+            if (!in_cylinder(w, p)) return false;
+            for (std::size_t o = 0; o < scene.walls.size(); ++o) {
+              const auto& other = scene.walls[o];
+              if (o == w) continue;
+              if (other.type == WallSpec::Type::Box &&
+                  inside(other.min, other.max, p.data(), D, eps))
+                return false;
+              if (other.type == WallSpec::Type::Tank && in_tank_shell<D>(other, p, d0, eps))
+                return false;
+              if (o < w && in_cylinder(o, p)) return false;
+            }
+            return true;
+          });
     } else {
       const double t = ws.layers * d0;
       Vec<D> olo = lo.array() - t, ohi = hi.array() + t;
@@ -190,16 +281,7 @@ BodySurface<D> body_surface(const rigid::RigidBody<D>& body, const Vec<D>& X, co
 template <int D>
 WallSet<D> wall_set(const Scene& scene) {
   WallSet<D> set;
-  for (const auto& w : scene.walls) {
-    WallShape<D> s;
-    s.type = w.type == WallSpec::Type::Box ? WallShape<D>::Type::Box : WallShape<D>::Type::Tank;
-    s.lo = to_vec<D>(w.min);
-    s.hi = to_vec<D>(w.max);
-    s.thickness = w.layers * scene.particles.spacing;
-    s.open_top = w.open_top;
-    s.periodic = scene.domain.periodic;
-    set.shapes.push_back(s);
-  }
+  for (const auto& w : scene.walls) set.shapes.push_back(wall_shape<D>(scene, w));
   for (const auto& b : scene.bodies) {
     const auto body = make_body<D>(b);
     set.bodies.push_back(body_surface<D>(body, body.state().position, body.rotation()));

@@ -8,6 +8,8 @@ sisph_test(NAME test_guards SOURCES test_guards.cpp ../io/temp_dir.cpp
            LIBS sisph::config sisph::solver nlohmann_json::nlohmann_json RANKS 1 2 LABELS mpi)
 sisph_test(NAME test_solver_options SOURCES test_solver_options.cpp
            LIBS sisph::config sisph::solver LABELS unit)
+# Particle generation of cylinder walls: the lattice partition, a pier into a tank's floor.
+sisph_test(NAME test_setup SOURCES test_setup.cpp LIBS sisph::config sisph::solver LABELS unit)
 
 # The application: `check` prints particle counts, `run` takes PETSc options (-log_view shows the
 # PPE events), a bad scene exits with status 2.
