@@ -37,3 +37,6 @@ sisph_test(NAME test_submerged_box SOURCES test_submerged_box.cpp
 # A moving body at 1 and 4 ranks: the same trajectory, the same body state on every rank.
 sisph_test(NAME test_body_ranks SOURCES test_body_ranks.cpp LIBS sisph::config sisph::solver
            RANKS 4 LABELS validation TIMEOUT 900)
+# Still water around a submerged cylinder wall (its particles a staircase, its markers the circle).
+sisph_test(NAME test_submerged_cylinder SOURCES test_submerged_cylinder.cpp
+           LIBS sisph::config sisph::solver LABELS validation TIMEOUT 600)
