@@ -22,6 +22,9 @@ pressure:
   rtol: 1.0e-8
 shifting:
   enabled: true   # keeps the particle distribution regular through the impact on the far wall
+  # Validated with 0.5 (the default until 0.1): at 0.1 the 2D dam break once counts a fluid
+  # particle inside a wall during the impact; the clamp of 0.1 d0 a step bounds the overshoot.
+  coefficient: 0.5
 output:
   interval: 0.05
 geometry:

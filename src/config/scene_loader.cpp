@@ -858,7 +858,7 @@ void read_shifting(const Reader& r, const MapView& root, Scene& s) {
   const auto m = section(r, root, "shifting");
   if (!m) return;
   s.shifting.enabled = m->boolean("enabled", false);
-  s.shifting.coefficient = m->number("coefficient", 0.5, kPositive);
+  s.shifting.coefficient = m->number("coefficient", 0.1, kPositive);
 }
 
 void read_output(const Reader& r, const MapView& root, Scene& s) {

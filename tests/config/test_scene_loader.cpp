@@ -314,7 +314,7 @@ TEST(SceneLoader, DefaultsAreFilledIn2D) {
   EXPECT_EQ(s.pressure.solver.pc_type, "hypre");
   EXPECT_EQ(s.pressure.solver.amg_reuse_steps, 1);
   EXPECT_FALSE(s.shifting.enabled);
-  EXPECT_EQ(s.shifting.coefficient, 0.5);
+  EXPECT_EQ(s.shifting.coefficient, 0.1);
   EXPECT_EQ(s.output.interval, 0.05);
   EXPECT_TRUE(s.output.particles);
   EXPECT_EQ(s.output.progress_every, 50);

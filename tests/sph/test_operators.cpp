@@ -200,3 +200,37 @@ TEST(Operators, ShiftingIsZeroOnLatticeAndRestoresADisplacedParticle) {
   EXPECT_LE(dr[i].norm(), 0.1 * c.d0 + 1e-15);
   EXPECT_LT((c.x[i] + dr[i] - home).norm(), 0.2 * c.d0);
 }
+
+// The shift as an iteration x <- x + dr(x) on a lattice with a tiny random perturbation (the
+// outer rows held fixed, as walls would): at the default C = 0.1 (solver/scene.hpp) the
+// perturbation decays; at C = 0.5, the default until it was measured, it overshoots and grows
+// (docs/method.md, step 10).
+TEST(Operators, ShiftingIteratedOnAPerturbedLatticeDecaysAtTheDefaultCoefficient) {
+  auto growth_per_step = [](double c_coeff) {
+    LatticeCase<2> c(24);
+    const WendlandC2<2> k(c.h);
+    const double V = c.d0 * c.d0;
+    std::mt19937 rng(11);
+    std::normal_distribution<double> noise(0.0, 1e-6 * c.d0);
+    const std::vector<Vec<2>> home = c.x;
+    for (std::size_t i : c.interior) c.x[i] += Vec<2>(noise(rng), noise(rng));
+    auto deviation = [&] {
+      double s = 0.0;
+      for (std::size_t i : c.interior) s += (c.x[i] - home[i]).squaredNorm();
+      return std::sqrt(s);
+    };
+    const double start = deviation();
+    const int steps = 30;
+    for (int s = 0; s < steps; ++s) {
+      const auto dr = shifting_displacement<2>(c.nl, std::span<const Vec<2>>(c.x), k, V, c.d0,
+                                               c_coeff * c.h * c.h, 0.1 * c.d0);
+      for (std::size_t i : c.interior) c.x[i] += dr[i];
+    }
+    return std::pow(deviation() / start, 1.0 / steps);
+  };
+  const double at_default = growth_per_step(0.1), at_half = growth_per_step(0.5);
+  std::printf("shift iteration: growth per step %.4f at C = 0.1, %.4f at C = 0.5\n", at_default,
+              at_half);
+  EXPECT_LT(at_default, 1.0);
+  EXPECT_GT(at_half, 1.0);
+}

@@ -40,3 +40,6 @@ sisph_test(NAME test_body_ranks SOURCES test_body_ranks.cpp LIBS sisph::config s
 # Still water around a submerged cylinder wall (its particles a staircase, its markers the circle).
 sisph_test(NAME test_submerged_cylinder SOURCES test_submerged_cylinder.cpp
            LIBS sisph::config sisph::solver LABELS validation TIMEOUT 600)
+# A girder-like box carried and turned by a current (particle shifting on).
+sisph_test(NAME test_body_flow SOURCES test_body_flow.cpp LIBS sisph::config sisph::solver
+           RANKS 2 LABELS validation TIMEOUT 900)

@@ -60,7 +60,7 @@ struct PressureParams {
 
 struct ShiftingParams {
   bool enabled = false;
-  double coefficient = 0.5;  ///< C of the Lind et al. (2012) shift  dr = -C h^2 grad C_i
+  double coefficient = 0.1;  ///< C of the Lind et al. (2012) shift  dr = -C h^2 grad C_i (above 0.25 the shift itself is unstable: docs/method.md)
 };
 
 struct OutputParams {
