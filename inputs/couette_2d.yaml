@@ -17,10 +17,6 @@ time:
   end: 1.0
 pressure:
   no_tension: false
-  # The density-deviation term scales as alpha / dt^2: with the small viscous time step here and
-  # the moving wall's particles sliding over the fluid lattice, 0.01 drives the flow unstable
-  # after 0.8 s; 0.001 (and 0) holds to 1 s.
-  alpha: 0.001
 output:
   interval: 0.1
   progress_every: 1000

@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -56,16 +58,47 @@ struct PpeSolver::Impl {
   Vec b = nullptr, x = nullptr;
   PetscInt n_local = -1;
   PetscInt n_global = -1;
+  PetscInt first_row = 0;  ///< the global row of this rank's first
   bool last_symmetric = false;
   bool last_singular = false;
-  /// KSPSolve on b from the guess in x with the operator and preconditioner in place; the
-  /// solution goes to xsol.
-  void run_ksp(SolveStats& st, std::span<double> xsol);
+  /// A singular nonsymmetric system is solved with one Poisson row pinned (p = 0 there, that
+  /// row's equation dropped), which makes it regular, and then made compatible (PpeSolver::solve).
+  struct Pin {
+    PetscInt row = -1;       ///< the pinned global row (-1: no pin)
+    bool owner = false;      ///< this rank owns it
+    Mat original = nullptr;  ///< the pinned row's original equation alone (the layout of A)
+    Vec source = nullptr;    ///< the uniform source: 1 on the Poisson rows, 0 on the pinned row
+    Vec response = nullptr;  ///< the pinned system's solution for `source`
+    Vec scratch = nullptr;   ///< original * x
+    double response_residual = 0.0;  ///< 1 - (A response)_row: what `source` leaves at the pin
+    void reset() {
+      if (original) MatDestroy(&original);
+      if (source) VecDestroy(&source);
+      if (response) VecDestroy(&response);
+      if (scratch) VecDestroy(&scratch);
+      row = -1;
+      owner = false;
+    }
+  } pin;
+  /// KSPSolve on rhs from the guess in sol with the operator and preconditioner in place. Fills
+  /// the iteration count (added), residual, reason, types and solve time (added) of st; throws
+  /// RunError when KSP failed.
+  void run_ksp(SolveStats& st, Vec rhs, Vec sol);
+  /// The equation of the pinned row, b_row - (A sol)_row, on every rank; b_row is the row's
+  /// original right-hand side (significant on its owner).
+  double pin_residual(Vec sol, double b_row);
+  /// Writes rhs into b (0 at the pinned row) and the guess into x (shifted to 0 at the pinned
+  /// row); returns the pinned row's right-hand side (on its owner, 0 elsewhere).
+  double load(std::span<const double> rhs, std::span<const double> guess);
+  /// x - beta response, beta making the system compatible, then the mean taken out; copied to
+  /// xsol.
+  void finish_pinned(double b_row, std::span<double> xsol);
   bool configured = false;
   int solves_since_setup = 0;  ///< solves with the current preconditioner (0: none set up)
   std::uint64_t row_key = 0;   ///< LinearSystem::row_key of the current preconditioner's setup
 
   ~Impl() {
+    pin.reset();
     if (A) MatDestroy(&A);
     if (b) VecDestroy(&b);
     if (x) VecDestroy(&x);
@@ -73,8 +106,9 @@ struct PpeSolver::Impl {
   }
 
   /// Default Krylov method: CG for a symmetric matrix, BiCGStab otherwise, GMRES for a singular
-  /// nonsymmetric one (BiCGStab diverges on it: its right-hand side is not orthogonal to the
-  /// constants, the left null vector of a nonsymmetric matrix differs).
+  /// nonsymmetric one that could not be pinned (no Poisson row; BiCGStab diverges on it: its
+  /// right-hand side is not orthogonal to the constants, the left null vector of a nonsymmetric
+  /// matrix differs).
   void configure(bool symmetric, bool singular) {
     const std::string ksp_type = !params.ksp_type.empty() ? params.ksp_type
                                  : symmetric              ? "cg"
@@ -122,17 +156,13 @@ std::string fmt_g(double v) {
 }
 }  // namespace
 
-/// KSPSolve of the last operator on m.b from the initial guess m.x; the solution goes to xsol.
-/// Fills the iteration count, residual, reason, types and solve time of st; throws RunError when
-/// KSP failed.
-void PpeSolver::Impl::run_ksp(SolveStats& st, std::span<double> xsol) {
+void PpeSolver::Impl::run_ksp(SolveStats& st, Vec rhs, Vec sol) {
   auto& m = *this;
-  const auto n = static_cast<PetscInt>(xsol.size());
   const double t2 = MPI_Wtime();
   PetscLogEventBegin(events().solve, 0, 0, 0, 0);
-  check(KSPSolve(m.ksp, m.b, m.x), "KSPSolve");
+  check(KSPSolve(m.ksp, rhs, sol), "KSPSolve");
   PetscLogEventEnd(events().solve, 0, 0, 0, 0);
-  st.solve_seconds = MPI_Wtime() - t2;
+  st.solve_seconds += MPI_Wtime() - t2;
 
   PetscInt its = 0;
   check(KSPGetIterationNumber(m.ksp, &its), "KSPGetIterationNumber");
@@ -146,20 +176,16 @@ void PpeSolver::Impl::run_ksp(SolveStats& st, std::span<double> xsol) {
   check(KSPGetPC(m.ksp, &pc), "KSPGetPC");
   PCType pt = nullptr;
   check(PCGetType(pc, &pt), "PCGetType");
-  st.iterations = static_cast<int>(its);
+  st.iterations += static_cast<int>(its);
   st.residual_norm = static_cast<double>(rn);
   st.reason = static_cast<int>(reason);
   st.ksp_type = kt ? kt : "";
   st.pc_type = pt ? pt : "";
 
-  const PetscScalar* ra = nullptr;
-  check(VecGetArrayRead(m.x, &ra), "VecGetArrayRead");
-  for (PetscInt i = 0; i < n; ++i) xsol[static_cast<std::size_t>(i)] = ra[i];
-  check(VecRestoreArrayRead(m.x, &ra), "VecRestoreArrayRead");
   // GMRES and BiCGStab report a breakdown when the residual vanishes exactly (a zero right-hand
   // side): that is convergence.
   PetscReal bnorm = 0;  // only needed when KSP failed (the reason is the same on every rank)
-  if (reason < 0) check(VecNorm(m.b, NORM_2, &bnorm), "VecNorm");
+  if (reason < 0) check(VecNorm(rhs, NORM_2, &bnorm), "VecNorm");
   if (reason == KSP_DIVERGED_BREAKDOWN && rn <= std::max(m.params.rtol * bnorm, m.params.atol))
     st.reason = static_cast<int>(KSP_CONVERGED_ATOL);
   else if (reason < 0)
@@ -169,6 +195,135 @@ void PpeSolver::Impl::run_ksp(SolveStats& st, std::span<double> xsol) {
                    fmt_g(bnorm) + ")");
 }
 
+double PpeSolver::Impl::load(std::span<const double> rhs, std::span<const double> guess) {
+  const PetscInt pin_local = pin.owner ? pin.row - first_row : -1;
+  double b_row = 0.0, x_row = 0.0;
+  if (pin.owner) {
+    b_row = rhs[static_cast<std::size_t>(pin_local)];
+    x_row = guess[static_cast<std::size_t>(pin_local)];
+  }
+  // The guess is shifted by a constant (a null vector of A) so that it meets the pin.
+  if (pin.row >= 0) MPI_Allreduce(MPI_IN_PLACE, &x_row, 1, MPI_DOUBLE, MPI_SUM, comm);
+  PetscScalar* a = nullptr;
+  check(VecGetArray(b, &a), "VecGetArray");
+  for (std::size_t i = 0; i < rhs.size(); ++i) a[i] = rhs[i];
+  if (pin.owner) a[pin_local] = 0.0;
+  check(VecRestoreArray(b, &a), "VecRestoreArray");
+  check(VecGetArray(x, &a), "VecGetArray");
+  for (std::size_t i = 0; i < guess.size(); ++i) a[i] = guess[i] - x_row;
+  check(VecRestoreArray(x, &a), "VecRestoreArray");
+  return b_row;
+}
+
+double PpeSolver::Impl::pin_residual(Vec sol, double b_row) {
+  check(MatMult(pin.original, sol, pin.scratch), "MatMult");
+  double r = 0.0;
+  if (pin.owner) {
+    const PetscScalar* a = nullptr;
+    check(VecGetArrayRead(pin.scratch, &a), "VecGetArrayRead");
+    r = b_row - a[pin.row - first_row];
+    check(VecRestoreArrayRead(pin.scratch, &a), "VecRestoreArrayRead");
+  }
+  MPI_Allreduce(MPI_IN_PLACE, &r, 1, MPI_DOUBLE, MPI_SUM, comm);
+  return r;
+}
+
+void PpeSolver::Impl::finish_pinned(double b_row, std::span<double> xsol) {
+  // x solves every equation but the pinned row's, which it misses by r = (w . b) / w_row, w the
+  // left null vector of A; `response` misses its own by (w . source) / w_row. x - beta response,
+  // beta = r / response_residual, solves A p = b - beta source exactly: the incompatible part of
+  // b taken out as a uniform source over the Poisson rows.
+  const double beta = pin_residual(x, b_row) / pin.response_residual;
+  check(VecAXPY(x, -beta, pin.response), "VecAXPY");
+  PetscScalar sum = 0;
+  check(VecSum(x, &sum), "VecSum");
+  check(VecShift(x, -sum / static_cast<double>(n_global)), "VecShift");
+  const PetscScalar* ra = nullptr;
+  check(VecGetArrayRead(x, &ra), "VecGetArrayRead");
+  for (std::size_t i = 0; i < xsol.size(); ++i) xsol[i] = ra[i];
+  check(VecRestoreArrayRead(x, &ra), "VecRestoreArrayRead");
+}
+
+namespace {
+
+void copy_out(Vec v, std::span<double> out) {
+  const PetscScalar* ra = nullptr;
+  check(VecGetArrayRead(v, &ra), "VecGetArrayRead");
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = ra[i];
+  check(VecRestoreArrayRead(v, &ra), "VecRestoreArrayRead");
+}
+
+/// Which entries of a LinearSystem a matrix takes.
+enum class Part {
+  all,      ///< every entry
+  pinned,   ///< the pinned row as the identity, the pinned column dropped from the other rows
+  pin_row,  ///< the pinned row's entries alone
+};
+
+/// Assembles sys (the part selected) into a new AIJ matrix with exact preallocation.
+Mat assemble(MPI_Comm comm, const LinearSystem& sys, Part part, PetscInt pin) {
+  const auto n = static_cast<PetscInt>(sys.local_rows());
+  const auto N = static_cast<PetscInt>(sys.global_rows);
+  const auto first = static_cast<PetscInt>(sys.first_row);
+  auto keep = [&](PetscInt row, PetscInt col) {
+    switch (part) {
+      case Part::pinned:
+        return row != pin && col != pin;
+      case Part::pin_row:
+        return row == pin;
+      case Part::all:
+        break;
+    }
+    return true;
+  };
+  const bool unit_pin = part == Part::pinned && pin >= first && pin < first + n;
+  std::vector<PetscInt> d_nnz(static_cast<std::size_t>(n), 0),
+      o_nnz(static_cast<std::size_t>(n), 0);
+  for (PetscInt i = 0; i < n; ++i)
+    for (auto e = sys.offsets[i]; e < sys.offsets[i + 1]; ++e) {
+      const auto c = static_cast<PetscInt>(sys.cols[e]);
+      if (!keep(first + i, c)) continue;
+      if (c >= first && c < first + n)
+        ++d_nnz[i];
+      else
+        ++o_nnz[i];
+    }
+  if (unit_pin) d_nnz[pin - first] = 1;
+  Mat M = nullptr;
+  check(MatCreate(comm, &M), "MatCreate");
+  check(MatSetSizes(M, n, n, N, N), "MatSetSizes");
+  check(MatSetType(M, MATAIJ), "MatSetType");
+  check(MatSeqAIJSetPreallocation(M, 0, d_nnz.data()), "MatSeqAIJSetPreallocation");
+  check(MatMPIAIJSetPreallocation(M, 0, d_nnz.data(), 0, o_nnz.data()),
+        "MatMPIAIJSetPreallocation");
+  check(MatSetOption(M, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_TRUE), "MatSetOption");
+  std::vector<PetscInt> cols;
+  std::vector<PetscScalar> vals;
+  for (PetscInt i = 0; i < n; ++i) {
+    const PetscInt row = first + i;
+    cols.clear();
+    vals.clear();
+    for (auto e = sys.offsets[i]; e < sys.offsets[i + 1]; ++e)
+      if (keep(row, static_cast<PetscInt>(sys.cols[e]))) {
+        cols.push_back(static_cast<PetscInt>(sys.cols[e]));
+        vals.push_back(sys.vals[e]);
+      }
+    if (unit_pin && row == pin) {
+      cols.assign(1, pin);
+      vals.assign(1, 1.0);
+    }
+    if (cols.empty()) continue;
+    check(MatSetValues(M, 1, &row, static_cast<PetscInt>(cols.size()), cols.data(), vals.data(),
+                       ADD_VALUES),
+          "MatSetValues");
+  }
+  check(MatAssemblyBegin(M, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");
+  check(MatAssemblyEnd(M, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
+  return M;
+}
+
+}  // namespace
+
 SolveStats PpeSolver::solve_again(std::span<const double> rhs, std::span<double> xsol) {
   auto& m = *impl_;
   if (!m.A || static_cast<PetscInt>(rhs.size()) != m.n_local ||
@@ -176,15 +331,13 @@ SolveStats PpeSolver::solve_again(std::span<const double> rhs, std::span<double>
     throw RunError("PPE: solve_again without a matching previous solve");
   SolveStats st;
   const double t0 = MPI_Wtime();
-  PetscScalar* a = nullptr;
-  check(VecGetArray(m.b, &a), "VecGetArray");
-  for (std::size_t i = 0; i < rhs.size(); ++i) a[i] = rhs[i];
-  check(VecRestoreArray(m.b, &a), "VecRestoreArray");
-  check(VecGetArray(m.x, &a), "VecGetArray");
-  for (std::size_t i = 0; i < xsol.size(); ++i) a[i] = xsol[i];
-  check(VecRestoreArray(m.x, &a), "VecRestoreArray");
+  const double b_row = m.load(rhs, xsol);
   st.assembly_seconds = MPI_Wtime() - t0;
-  m.run_ksp(st, xsol);
+  m.run_ksp(st, m.b, m.x);
+  if (m.pin.row >= 0)
+    m.finish_pinned(b_row, xsol);
+  else
+    copy_out(m.x, xsol);
   return st;
 }
 
@@ -198,39 +351,31 @@ SolveStats PpeSolver::solve(const LinearSystem& sys, std::span<double> xsol) {
 
   double t0 = MPI_Wtime();
   PetscLogEventBegin(events().assembly, 0, 0, 0, 0);
+  // A singular system that is not symmetric: pin the first Poisson row (the lowest global row
+  // that is one, the same on every rank).
+  m.pin.reset();
+  if (sys.constant_null_space && !sys.symmetric) {
+    long long mine = std::numeric_limits<long long>::max();
+    for (PetscInt i = 0; i < n; ++i)
+      if (sys.poisson_row[static_cast<std::size_t>(i)]) {
+        mine = first + i;
+        break;
+      }
+    long long lowest = mine;
+    MPI_Allreduce(&mine, &lowest, 1, MPI_LONG_LONG, MPI_MIN, m.comm);
+    if (lowest != std::numeric_limits<long long>::max()) {
+      m.pin.row = static_cast<PetscInt>(lowest);
+      m.pin.owner = m.pin.row >= first && m.pin.row < first + n;
+    }
+  }
+  const bool pinned = m.pin.row >= 0;
+  const bool singular = sys.constant_null_space && !pinned;
   // The sparsity changes every step (particles move), so the matrix is built anew, with exact
   // preallocation from the row lists.
   if (m.A) check(MatDestroy(&m.A), "MatDestroy");
-  std::vector<PetscInt> d_nnz(static_cast<std::size_t>(n), 0),
-      o_nnz(static_cast<std::size_t>(n), 0);
-  for (PetscInt i = 0; i < n; ++i)
-    for (auto e = sys.offsets[i]; e < sys.offsets[i + 1]; ++e) {
-      const auto c = static_cast<PetscInt>(sys.cols[e]);
-      if (c >= first && c < first + n)
-        ++d_nnz[i];
-      else
-        ++o_nnz[i];
-    }
-  check(MatCreate(m.comm, &m.A), "MatCreate");
-  check(MatSetSizes(m.A, n, n, N, N), "MatSetSizes");
-  check(MatSetType(m.A, MATAIJ), "MatSetType");
-  check(MatSeqAIJSetPreallocation(m.A, 0, d_nnz.data()), "MatSeqAIJSetPreallocation");
-  check(MatMPIAIJSetPreallocation(m.A, 0, d_nnz.data(), 0, o_nnz.data()),
-        "MatMPIAIJSetPreallocation");
-  check(MatSetOption(m.A, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_TRUE), "MatSetOption");
-  std::vector<PetscInt> cols;
-  for (PetscInt i = 0; i < n; ++i) {
-    const auto b = sys.offsets[i], e = sys.offsets[i + 1];
-    cols.assign(sys.cols.begin() + b, sys.cols.begin() + e);
-    const PetscInt row = first + i;
-    check(MatSetValues(m.A, 1, &row, static_cast<PetscInt>(e - b), cols.data(), sys.vals.data() + b,
-                       ADD_VALUES),
-          "MatSetValues");
-  }
-  check(MatAssemblyBegin(m.A, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");
-  check(MatAssemblyEnd(m.A, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
+  m.A = assemble(m.comm, sys, pinned ? Part::pinned : Part::all, m.pin.row);
   if (sys.symmetric) check(MatSetOption(m.A, MAT_SYMMETRIC, PETSC_TRUE), "MatSetOption");
-  if (sys.constant_null_space) {
+  if (singular) {
     MatNullSpace ns = nullptr;
     check(MatNullSpaceCreate(m.comm, PETSC_TRUE, 0, nullptr, &ns), "MatNullSpaceCreate");
     check(MatSetNullSpace(m.A, ns), "MatSetNullSpace");
@@ -252,20 +397,25 @@ SolveStats PpeSolver::solve(const LinearSystem& sys, std::span<double> xsol) {
     m.n_local = n;
     m.n_global = N;
   }
-  PetscScalar* a = nullptr;
-  check(VecGetArray(m.b, &a), "VecGetArray");
-  for (PetscInt i = 0; i < n; ++i) a[i] = sys.rhs[static_cast<std::size_t>(i)];
-  check(VecRestoreArray(m.b, &a), "VecRestoreArray");
-  check(VecGetArray(m.x, &a), "VecGetArray");
-  for (PetscInt i = 0; i < n; ++i) a[i] = xsol[static_cast<std::size_t>(i)];
-  check(VecRestoreArray(m.x, &a), "VecRestoreArray");
+  m.first_row = first;
+  if (pinned) {
+    m.pin.original = assemble(m.comm, sys, Part::pin_row, m.pin.row);
+    check(MatCreateVecs(m.A, &m.pin.response, &m.pin.source), "MatCreateVecs");
+    check(VecDuplicate(m.pin.source, &m.pin.scratch), "VecDuplicate");
+    PetscScalar* a = nullptr;
+    check(VecGetArray(m.pin.source, &a), "VecGetArray");
+    for (PetscInt i = 0; i < n; ++i)
+      a[i] = (sys.poisson_row[static_cast<std::size_t>(i)] && first + i != m.pin.row) ? 1.0 : 0.0;
+    check(VecRestoreArray(m.pin.source, &a), "VecRestoreArray");
+    check(VecSet(m.pin.response, 0.0), "VecSet");
+  }
+  const double b_row = m.load(sys.rhs, xsol);
   PetscLogEventEnd(events().assembly, 0, 0, 0, 0);
   double t1 = MPI_Wtime();
   st.assembly_seconds = t1 - t0;
 
-  if (!m.configured || m.last_symmetric != sys.symmetric ||
-      m.last_singular != sys.constant_null_space) {
-    m.configure(sys.symmetric, sys.constant_null_space);
+  if (!m.configured || m.last_symmetric != sys.symmetric || m.last_singular != singular) {
+    m.configure(sys.symmetric, singular);
     m.solves_since_setup = 0;
   }
   // A hierarchy is only reused for the rows it was built on (the same unknowns in the same order
@@ -290,7 +440,20 @@ SolveStats PpeSolver::solve(const LinearSystem& sys, std::span<double> xsol) {
   m.solves_since_setup = rebuild ? 1 : m.solves_since_setup + 1;
   if (rebuild) m.row_key = sys.row_key;
 
-  m.run_ksp(st, xsol);
+  if (!pinned) {
+    m.run_ksp(st, m.b, m.x);
+    copy_out(m.x, xsol);
+    return st;
+  }
+  // The pinned system's response to the uniform source (same operator and preconditioner), then
+  // the system itself.
+  m.run_ksp(st, m.pin.source, m.pin.response);
+  m.pin.response_residual = m.pin_residual(m.pin.response, 1.0);
+  if (!(std::abs(m.pin.response_residual) > 1e-12))
+    throw RunError("PPE: a uniform source cannot make the singular system compatible (" +
+                   fmt_g(m.pin.response_residual) + " left at the pinned row)");
+  m.run_ksp(st, m.b, m.x);
+  m.finish_pinned(b_row, xsol);
   return st;
 }
 

@@ -185,3 +185,61 @@ TEST(Channel, SlipRatio) {
   EXPECT_LT(wall[1], wall[0]);
   EXPECT_LT(wall[2], 0.9 * U) << "no slip slows the fluid at the wall";
 }
+
+// A closed domain (periodic channel, free-slip plates, no free surface) with the density term and
+// the gradient correction on: the PPE is singular and nonsymmetric, and its right-hand side need
+// not be compatible (the left null vector is not the constant). Before the pinned solve of
+// PpeSolver it stopped at the first step with KSP's DIVERGED_BREAKDOWN. A uniform stream must
+// stay uniform, and the pressure stays at its zero mean.
+TEST(Channel, ClosedStreamWithDensityTermAndGradientCorrection) {
+  const double U = 0.1, H = 0.2;
+  const std::string yaml = R"(name: closed_stream_2d
+dimension: 2
+domain: {min: [0, -0.05], max: [0.16, 0.25], periodic: [true, false]}
+fluid: {density: 1000, viscosity: 1.0e-6, gravity: [0, -9.81]}
+particles: {spacing: 0.01}
+time: {end: 0.5, dt: 2.0e-3}
+pressure: {alpha: 0.01, no_tension: false, gradient_correction: true}
+geometry:
+  fluid:
+    - {min: [0, 0], max: [0.16, 0.2], velocity: [0.1, 0]}
+  walls:
+    - {type: box, min: [0, -0.04], max: [0.16, 0], slip: 1}
+    - {type: box, min: [0, 0.2], max: [0.16, 0.24], slip: 1}
+)";
+  Scene scene = parse_scene(yaml, "closed_stream_2d.yaml");
+  RunOptions opts;
+  opts.progress = false;
+  Simulation<2> sim(MPI_COMM_WORLD, scene, opts);
+  double worst = 0.0, worst_p = 0.0;
+  while (sim.time() < 0.5 - 1e-12) {
+    sim.step();
+    const auto& p = sim.particles();
+    double dev = 0.0, mean_p = 0.0, pmax = 0.0;
+    long nf = 0;
+    for (std::size_t i = 0; i < p.n_owned; ++i) {
+      if (p.kind[i] != Kind::Fluid) continue;
+      dev = std::max(dev, (p.v[i] - Vec<2>{U, 0.0}).norm());
+      mean_p += p.p[i];
+      ++nf;
+    }
+    dev = all_max(MPI_COMM_WORLD, dev);
+    mean_p = all_sum(MPI_COMM_WORLD, mean_p) / static_cast<double>(all_sum(MPI_COMM_WORLD, nf));
+    for (std::size_t i = 0; i < p.n_owned; ++i)
+      if (p.kind[i] == Kind::Fluid) pmax = std::max(pmax, std::abs(p.p[i] - mean_p));
+    worst = std::max(worst, dev);
+    worst_p = std::max(worst_p, all_max(MPI_COMM_WORLD, pmax));
+  }
+  const double rho_g_h = 1000 * 9.81 * H;
+  if (comm_rank(MPI_COMM_WORLD) == 0)
+    std::printf(
+        "closed stream: largest |u - U| %.3e m/s (U = %.1f), largest |p - mean| %.1f Pa "
+        "(rho g H = %.0f Pa)\n",
+        worst, U, worst_p, rho_g_h);
+  // The fluid slides over the plates' lattice: the density term sees the number density next to
+  // them change, and the stream picks up 1 % of U by 0.5 s (none at alpha 0).
+  EXPECT_LT(worst, 0.02 * U) << "the stream stays uniform";
+  // With gravity across the channel the pressure is hydrostatic about its mean: at most rho g H/2.
+  EXPECT_LT(worst_p, 0.55 * rho_g_h);
+  EXPECT_GT(worst_p, 0.45 * rho_g_h) << "the hydrostatic pressure across the channel is there";
+}

@@ -15,8 +15,14 @@ struct LinearSystem {
   std::vector<double> rhs;               ///< right-hand side of each local row
   bool symmetric = false;                ///< structurally and numerically symmetric (CG applies)
   /// No row fixes the pressure level (a closed or periodic domain without free surface): the
-  /// constants are the null space, passed to PETSc, and the solution has zero mean.
+  /// constants are the null space and the solution has zero mean. A symmetric system passes them
+  /// to PETSc; a nonsymmetric one (wall rows) has another left null vector, so its right-hand side
+  /// need not be compatible: the solver then pins one Poisson row and removes the incompatible
+  /// part as a uniform source over the Poisson rows (PpeSolver::solve).
   bool constant_null_space = false;
+  /// Per local row: 1 for a row of the Poisson equation proper (a fluid particle), 0 for a row
+  /// that takes its pressure from elsewhere (a wall particle's extrapolation).
+  std::vector<std::uint8_t> poisson_row;
   /// What the rows stand for, in order (e.g. a hash of the particle ids of the rows): a
   /// preconditioner set up for another row order is not reused (PpeParams::amg_reuse_steps).
   std::uint64_t row_key = 0;
@@ -29,15 +35,18 @@ struct LinearSystem {
     cols.clear();
     vals.clear();
     rhs.clear();
+    poisson_row.clear();
   }
   /// Appends an entry to the row being built.
   void add(std::int64_t col, double v) {
     cols.push_back(col);
     vals.push_back(v);
   }
-  /// Closes the row being built with its right-hand side.
-  void end_row(double b) {
+  /// Closes the row being built with its right-hand side; `poisson`: a row of the Poisson
+  /// equation proper (see poisson_row).
+  void end_row(double b, bool poisson = true) {
     rhs.push_back(b);
+    poisson_row.push_back(poisson ? 1 : 0);
     offsets.push_back(static_cast<std::int64_t>(cols.size()));
   }
 };

@@ -52,7 +52,7 @@ void assemble_ppe(LinearSystem& sys, const NeighbourList& nl, std::span<const Ve
         const auto j = walls.fluid[e];
         if (row[j] >= 0) sys.add(row[j], -c * walls.weight[e]);
       }
-      sys.end_row(c * walls.rhs[i]);
+      sys.end_row(c * walls.rhs[i], false);
     }
   }
   // Wall rows make the matrix nonsymmetric; a fluid-only system is symmetric (c_ij = c_ji). This is

@@ -1,0 +1,1 @@
+sisph_test(NAME test_ppe SOURCES test_ppe_solver.cpp LIBS sisph::ppe RANKS 1 2 4 LABELS mpi)
