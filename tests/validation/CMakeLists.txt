@@ -51,14 +51,18 @@ sisph_test(NAME test_submerged_cylinder SOURCES test_submerged_cylinder.cpp
            LIBS sisph::config sisph::solver LABELS validation TIMEOUT 600)
 # A girder-like box carried and turned by a current (particle shifting on).
 sisph_test(NAME test_body_flow SOURCES test_body_flow.cpp LIBS sisph::config sisph::solver
-           RANKS 2 LABELS validation TIMEOUT 900)
+           RANKS 2 LABELS validation TIMEOUT 900 ARGS --gtest_filter=-*Surge*)
+# A girder dropped into a dam-break surge, lifted and carried by it (1 rank: its 2600 particles
+# gain nothing from a second).
+add_test(NAME test_body_surge COMMAND $<TARGET_FILE:test_body_flow> --gtest_filter=*Surge*)
+set_tests_properties(test_body_surge PROPERTIES LABELS validation TIMEOUT 900)
 
 # Run times (s, on the 2-core machine) as ctest's COST: on a clean clone, without timings of its
 # own yet, ctest starts the longest tests first and the two cores stay busy to the end.
 foreach(entry test_bodies_np2:60 test_hydrostatic:50 test_channel_flows:50 test_bodies_3d_np2:60
         test_hydrostatic_3d_np2:40 test_wall_penetration_np4:37 test_wall_penetration_np1:30
         test_body_ranks_np4:27 test_dambreak:25 test_submerged_box:16 test_submerged_cylinder:15
-        test_body_flow_np2:14 test_hydrostatic_shifting:12)
+        test_body_flow_np2:14 test_body_surge:30 test_hydrostatic_shifting:12)
   string(REPLACE ":" ";" pair ${entry})
   list(GET pair 0 name)
   list(GET pair 1 cost)

@@ -68,3 +68,49 @@ TEST(BodyFlow, GirderInACurrentIsCarriedAndTurnedStably) {
   EXPECT_LT(worst_turn, 0.5);
   EXPECT_LT(fastest_spin, 10.0);
 }
+
+// The girder of inputs/girder_surge_2d.yaml, dropped into the path of a dam-break surge: it falls
+// freely until the surge catches it, which lifts it (the upward load exceeds its weight and
+// stops its fall) and carries it downstream, turning it smoothly, with every step's coupling
+// converged, no fluid inside it or a wall, and its lowest point above the floor.
+TEST(BodyFlow, GirderCaughtByASurgeIsLiftedAndCarriedStably) {
+  const Scene s = load_scene(std::string(SISPH_SOURCE_DIR) + "/inputs/girder_surge_2d.yaml");
+  const double g = std::abs(s.fluid.gravity[1]);
+  const double w = s.bodies[0].size[0], h = s.bodies[0].size[1];
+  const double weight = s.bodies[0].density * w * h * g;
+  Simulation<2> sim(MPI_COMM_WORLD, s, {{}, {}, false});
+  const double x0 = sim.bodies().body(0).state().position[0];
+  double angle = 0.0, worst_turn = 0.0, fastest_spin = 0.0, fastest_fall = 0.0, lift = 0.0;
+  double lowest = 1e9;
+  while (sim.time() < s.time.end - 1e-9) {
+    sim.step();
+    const auto& b = sim.bodies().body(0);
+    const double a = sim.bodies().flume_angle(0);
+    worst_turn = std::max(worst_turn, std::abs(a - angle) * 180.0 / std::numbers::pi);
+    angle = a;
+    fastest_spin = std::max(fastest_spin, std::abs(b.angular_velocity()));
+    fastest_fall = std::max(fastest_fall, -b.state().velocity[1]);
+    lift = std::max(lift, sim.bodies().hydrodynamic_load(0)[1] / weight);
+    lowest = std::min(lowest, b.state().position[1] - 0.5 * h * std::abs(std::cos(a)) -
+                                  0.5 * w * std::abs(std::sin(a)));
+  }
+  const auto& b = sim.bodies().body(0);
+  const double carried = b.state().position[0] - x0;
+  if (comm_rank(MPI_COMM_WORLD) == 0)
+    std::printf(
+        "girder caught by a surge, to %.2f s: fell at up to %.3f m/s, then %.3f m/s at the end; "
+        "largest upward load %.1f times its weight; carried %.3f m at %.3f m/s at the end; turned "
+        "to %.2f deg (at most %.3f deg a step, %.2f rad/s); lowest point %.4f m above the floor\n",
+        sim.time(), fastest_fall, -b.state().velocity[1], lift, carried, b.state().velocity[0],
+        angle * 180.0 / std::numbers::pi, worst_turn, fastest_spin, lowest);
+  EXPECT_EQ(sim.bodies().unconverged_steps(), 0);
+  EXPECT_EQ(sim.boundary_counts().fluid_in_walls_max, 0);
+  EXPECT_GT(fastest_fall, 1.0) << "it falls freely before the surge arrives";
+  EXPECT_GT(lift, 2.0) << "the surge pushes it up harder than its weight";
+  EXPECT_LT(-b.state().velocity[1], 0.1 * fastest_fall) << "the surge stopped its fall";
+  EXPECT_GT(carried, 0.15);
+  EXPECT_GT(b.state().velocity[0], 1.0) << "it is carried along by the surge";
+  EXPECT_GT(lowest, 0.01) << "it stays clear of the floor";
+  EXPECT_LT(worst_turn, 0.5);
+  EXPECT_LT(fastest_spin, 10.0);
+}
