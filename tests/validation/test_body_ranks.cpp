@@ -2,7 +2,9 @@
 // the floating box of inputs/floating_box_2d.yaml released 5 mm above its draft, so it heaves
 // (down 7.5 mm in 0.25 s, then back); over the run its angle agrees within 2 degrees and its
 // centre within 1 d0, and at every step every rank holds the identical body state (the
-// coupling's packed state, compared bit for bit). Released tilted, the box's rocking grows
+// coupling's packed state, compared bit for bit). At 4 ranks the box lies across a sub-domain
+// boundary all the way (its particles on two ranks) and is wider than the narrowest sub-domain.
+// Released tilted, the box's rocking grows
 // until the run breaks (docs/rigid-bodies.md, "Known limitations"), so the box starts level.
 #include <gtest/gtest.h>
 
@@ -29,11 +31,33 @@ struct Sample {
   double x, y, angle_deg;
 };
 
-std::vector<Sample> run(MPI_Comm comm, const Scene& s, long* differing_steps) {
+/// Over a run: the fewest and the most ranks that own particles of the body in a step, and the
+/// narrowest sub-domain (the smaller side of the box around a rank's owned particles).
+struct Spread {
+  int fewest_ranks = 1 << 30, most_ranks = 0;
+  double narrowest = 1e30;
+};
+
+std::vector<Sample> run(MPI_Comm comm, const Scene& s, long* differing_steps,
+                        Spread* spread = nullptr) {
   Simulation<2> sim(comm, s, kQuiet);
   std::vector<Sample> out;
   while (sim.time() < s.time.end - 1e-9) {
     sim.step();
+    if (spread != nullptr) {
+      const auto& P = sim.particles();
+      int holds = 0;
+      Vec<2> lo{1e30, 1e30}, hi{-1e30, -1e30};
+      for (std::size_t i = 0; i < P.n_owned; ++i) {
+        if (P.kind[i] == Kind::Body) holds = 1;
+        lo = lo.cwiseMin(P.x[i]);
+        hi = hi.cwiseMax(P.x[i]);
+      }
+      const int ranks = all_sum(comm, holds);
+      spread->fewest_ranks = std::min(spread->fewest_ranks, ranks);
+      spread->most_ranks = std::max(spread->most_ranks, ranks);
+      spread->narrowest = std::min(spread->narrowest, all_min(comm, (hi - lo).minCoeff()));
+    }
     const auto& st = sim.bodies().body(0).state();
     out.push_back(
         {st.position[0], st.position[1], sim.bodies().flume_angle(0) * 180.0 / std::numbers::pi});
@@ -57,7 +81,8 @@ TEST(BodyRanks, TrajectoryAgreesWithOneRankAndEveryRankHoldsTheSameBody) {
   std::vector<Sample> serial;
   if (rank == 0) serial = run(MPI_COMM_SELF, s, nullptr);
   long differing = 0;
-  const auto parallel = run(MPI_COMM_WORLD, s, &differing);
+  Spread spread;
+  const auto parallel = run(MPI_COMM_WORLD, s, &differing, &spread);
   auto n = static_cast<int>(serial.size());
   MPI_Bcast(&n, 1, MPI_INT, 0, MPI_COMM_WORLD);
   serial.resize(static_cast<std::size_t>(n));
@@ -76,6 +101,18 @@ TEST(BodyRanks, TrajectoryAgreesWithOneRankAndEveryRankHoldsTheSameBody) {
         "ranks: centre within %.3e m, angle within %.3e deg; steps with differing body states "
         "across ranks: %ld\n",
         serial.size(), heave, comm_size(MPI_COMM_WORLD), worst_centre, worst_angle, differing);
+  if (rank == 0)
+    std::printf(
+        "the body's particles on %d to %d of %d ranks; narrowest sub-domain %.3f m (the "
+        "box is %.3f m wide)\n",
+        spread.fewest_ranks, spread.most_ranks, comm_size(MPI_COMM_WORLD), spread.narrowest,
+        s.bodies[0].size[0]);
+  // At 4 ranks the box lies across sub-domain boundaries all the way, and is wider than the
+  // narrowest sub-domain.
+  if (comm_size(MPI_COMM_WORLD) >= 4) {
+    EXPECT_GE(spread.fewest_ranks, 2);
+    EXPECT_GT(s.bodies[0].size[0], spread.narrowest);
+  }
   // The body does move (the comparison is not of two bodies at rest) ...
   EXPECT_GT(heave, 0.5 * s.particles.spacing);
   // ... and the same way at either rank count.
