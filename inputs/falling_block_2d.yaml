@@ -9,7 +9,9 @@ dimension: 2
 domain: {min: [-0.02, -0.02], max: [0.17, 0.25]}
 fluid: {density: 1000, viscosity: 1.0e-6, gravity: [0, -9.81]}
 particles: {spacing: 0.0025}
-time: {end: 0.33, dt: 2.5e-4}  # it reaches the floor at 0.334 s (no contact model yet)
+# It reaches the floor at 0.334 s; without a contact model a run stops once the block is within
+# one spacing of it (about 0.33 s), so this one ends just before (the data: up to 0.32 s).
+time: {end: 0.325, dt: 2.5e-4}
 pressure: {alpha: 0.01, no_tension: false, gradient_correction: true, rtol: 1.0e-8}
 shifting: {enabled: true}
 output: {interval: 0.02, progress_every: 100}

@@ -431,7 +431,9 @@ struct Simulation<D>::Impl {
       coupling.end_step(P);
     }
     check_finite();
-    count_boundary_violations(t + dt);
+    const WallSet<D> solids = walls_at(t + dt);
+    count_boundary_violations(solids);
+    check_bodies_clear(solids);
   }
 
   /// Baseline impermeability of walls (Monaghan 1994): a fluid particle closer than d0 to a wall
@@ -496,10 +498,9 @@ struct Simulation<D>::Impl {
     return dr;
   }
 
-  /// Counts the owned fluid particles behind a wall surface (inside a wall's solid, by its exact
-  /// geometry at time tt) or outside a non-periodic side of the domain.
-  void count_boundary_violations(double tt) {
-    const WallSet<D> w = walls_at(tt);
+  /// Counts the owned fluid particles behind a wall surface (inside a wall's solid, by the exact
+  /// geometry w at the end of the step) or outside a non-periodic side of the domain.
+  void count_boundary_violations(const WallSet<D>& w) {
     const Box<D>& box = domain.box();
     // Fluid in walls, fluid outside the domain, markers inside another wall: one reduction.
     std::array<long, 3> c{0, 0, static_cast<long>(markers.markers_in_solid)}, g{0, 0, 0};
@@ -521,6 +522,61 @@ struct Simulation<D>::Impl {
     if (in_walls > 0) ++boundary_counts.steps_with_fluid_in_walls;
     boundary_counts.last_fluid_in_walls = in_walls;
     boundary_counts.markers_in_solid_max = std::max(boundary_counts.markers_in_solid_max, g[2]);
+  }
+
+  /// Without a contact model a body must not touch a wall or another body: stops the run when a
+  /// moving (not fixed) body's surface comes within one spacing of the solid of a wall or of
+  /// another body (the exact geometry w at the end of the step). Its outer particles sit d0/2
+  /// inside its surface, so that is a body particle within 1.5 d0 of the other solid. Closer than
+  /// that the film of fluid between them is one particle thick: squeezed, it blows up before the
+  /// surfaces meet (measured: docs/reliability.md).
+  void check_bodies_clear(const WallSet<D>& w) {
+    if (coupling.size() == 0) return;
+    const double eps = -1.5 * scene.particles.spacing;
+    std::int64_t bad = std::numeric_limits<std::int64_t>::max();
+    std::size_t at = 0;
+    int into = -1;
+    for (std::size_t i = 0; i < P.n_owned; ++i) {
+      if (P.kind[i] != Kind::Body || P.gid[i] >= bad) continue;
+      const auto own = static_cast<std::size_t>(P.tag[i]);
+      if (scene.bodies[own].motion == BodySpec::Motion::Fixed) continue;  // a pier on the floor
+      int hit = -1;
+      for (std::size_t s = 0; s < w.shapes.size() && hit < 0; ++s)
+        if (w.shapes[s].inside_solid(P.x[i], eps)) hit = static_cast<int>(s);
+      for (std::size_t b = 0; b < w.bodies.size() && hit < 0; ++b)
+        if (b != own && w.bodies[b].signed_distance(P.x[i]) < -eps)
+          hit = static_cast<int>(w.shapes.size() + b);
+      if (hit >= 0) {
+        bad = P.gid[i];
+        at = i;
+        into = hit;
+      }
+    }
+    const std::int64_t first = all_min(comm, bad);
+    if (first == std::numeric_limits<std::int64_t>::max()) return;
+    const int owner = all_min(comm, bad == first ? rank : nranks);
+    std::string what;
+    if (rank == owner) {
+      std::ostringstream os;
+      const auto& body = scene.bodies[static_cast<std::size_t>(P.tag[at])];
+      os << "body '" << body.name << "' came within a particle spacing of ";
+      if (static_cast<std::size_t>(into) < w.shapes.size())
+        os << "wall " << into;
+      else
+        os << "body '" << scene.bodies[static_cast<std::size_t>(into) - w.shapes.size()].name
+           << "'";
+      os << " (its particle " << first << " at x = [";
+      for (int a = 0; a < D; ++a) os << (a ? ", " : "") << P.x[at][a];
+      os << "] is within " << -eps
+         << " m of that solid); sisph has no contact model yet, so bodies "
+            "must not touch walls or each other";
+      what = os.str();
+    }
+    long long len = static_cast<long long>(what.size());
+    MPI_Bcast(&len, 1, MPI_LONG_LONG, owner, comm);
+    what.resize(static_cast<std::size_t>(len));
+    MPI_Bcast(what.data(), static_cast<int>(len), MPI_CHAR, owner, comm);
+    throw detail::StopError(what + ", " + where());
   }
 
   /// Where the run is, for messages: the step being taken and its start time.

@@ -141,3 +141,35 @@ TEST(Guards, FixedDtAboveTheCflLimitIsCounted) {
   EXPECT_EQ(ok, "");
   EXPECT_EQ(violations, 0);
 }
+
+// Without a contact model a free body must not reach a wall: a dense block (3 rho_w) sinking in a
+// tank stops the run once its surface is within one spacing of the floor, before the film of
+// fluid under it is squeezed out (which throws fluid out of the domain a few steps later).
+TEST(Guards, BodyReachingAWallStopsTheRun) {
+  test::SharedTempDir dir(MPI_COMM_WORLD);
+  const auto file = (dir.path() / "sinking_block.yaml").string();
+  if (comm_rank(MPI_COMM_WORLD) == 0)
+    std::ofstream(file) << R"(name: sinking_block
+dimension: 2
+domain: {min: [-0.1, -0.1], max: [0.4, 0.4]}
+fluid: {density: 1000, viscosity: 1.0e-6, gravity: [0, -9.81]}
+particles: {spacing: 0.02}
+time: {end: 1.0, dt: 5.0e-4}
+pressure: {no_tension: false, gradient_correction: true}
+output: {interval: 0}
+geometry:
+  fluid:
+    - {min: [0, 0], max: [0.3, 0.2]}
+  walls:
+    - {type: tank, min: [0, 0], max: [0.3, 0.3]}
+bodies:
+  - {name: block, shape: {type: box, size: [0.08, 0.04]}, density: 3000, position: [0.15, 0.08]}
+)";
+  MPI_Barrier(MPI_COMM_WORLD);
+  const std::string msg = run_until_stop(dir, {}, nullptr, file);
+  EXPECT_NE(msg.find("body 'block' came within a particle spacing of wall 0 (its particle"),
+            std::string::npos)
+      << msg;
+  EXPECT_NE(msg.find("sisph has no contact model yet"), std::string::npos) << msg;
+  expect_failed_state(dir, msg, -1);
+}

@@ -178,6 +178,12 @@ struct BodySurface {
   [[nodiscard]] bool inside_solid(const Vec<D>& x, double eps = 0.0) const {
     return inside(rotation.transpose() * (x - centre), eps);
   }
+  /// Distance of x from the surface, negative inside.
+  [[nodiscard]] double signed_distance(const Vec<D>& x) const {
+    const Vec<D> r = rotation.transpose() * (x - centre);
+    const SurfacePoint<D> b = nearest(r);
+    return (r - b.point).dot(b.normal);
+  }
   [[nodiscard]] std::vector<SurfacePoint<D>> surface_candidates(const Vec<D>& x) const {
     const SurfacePoint<D> b = nearest(rotation.transpose() * (x - centre));
     return {SurfacePoint<D>{centre + rotation * b.point, rotation * b.normal}};
