@@ -6,7 +6,11 @@ sisph_test(NAME test_hydrostatic SOURCES test_hydrostatic.cpp LIBS sisph::config
 add_test(NAME test_hydrostatic_shifting COMMAND $<TARGET_FILE:test_hydrostatic>
                                                 --gtest_filter=*VelocityScaledShifting)
 set_tests_properties(test_hydrostatic_shifting PROPERTIES LABELS validation TIMEOUT 600)
-# The 3D tank (d0 = 2 cm, to 0.8 s) on 2 ranks.
+# Issue 3: the wall layers against the measured surface, 80 particles deep (d0 = 5 mm, 2D).
+add_test(NAME test_hydrostatic_walls_2d COMMAND $<TARGET_FILE:test_hydrostatic>
+                                                --gtest_filter=*NarrowTank2DWallsAgainstSurface)
+set_tests_properties(test_hydrostatic_walls_2d PROPERTIES LABELS validation TIMEOUT 900)
+# The 3D tank (d0 = 2 cm, to 0.6 s) on 2 ranks.
 add_test(NAME test_hydrostatic_3d_np2
          COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 --oversubscribe
                  $<TARGET_FILE:test_hydrostatic> --gtest_filter=*Tank3D)
@@ -55,8 +59,9 @@ sisph_test(NAME test_body_flow SOURCES test_body_flow.cpp LIBS sisph::config sis
 
 # Run times (s, on the 2-core machine) as ctest's COST: on a clean clone, without timings of its
 # own yet, ctest starts the longest tests first and the two cores stay busy to the end.
-foreach(entry test_bodies_np2:60 test_hydrostatic:50 test_channel_flows:50 test_bodies_3d_np2:60
-        test_hydrostatic_3d_np2:40 test_wall_penetration_np4:37 test_wall_penetration_np1:30
+foreach(entry test_bodies_np2:60 test_hydrostatic:50 test_hydrostatic_walls_2d:50
+        test_channel_flows:50 test_bodies_3d_np2:60 test_hydrostatic_3d_np2:40
+        test_wall_penetration_np4:37 test_wall_penetration_np1:30
         test_body_ranks_np4:27 test_dambreak:25 test_submerged_box:16 test_submerged_cylinder:15
         test_body_flow_np2:14 test_hydrostatic_shifting:12)
   string(REPLACE ":" ";" pair ${entry})
