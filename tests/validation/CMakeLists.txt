@@ -16,6 +16,12 @@ add_test(NAME test_hydrostatic_3d_np2
                  $<TARGET_FILE:test_hydrostatic> --gtest_filter=*Tank3D)
 set_tests_properties(test_hydrostatic_3d_np2 PROPERTIES LABELS validation TIMEOUT 900 PROCESSORS 2
                      ENVIRONMENT "OMPI_MCA_rmaps_base_oversubscribe=1")
+# Issue 2 in 3D: 40 particles deep (d0 = 5 mm), averaged after 10 sqrt(H/g), on 2 ranks.
+add_test(NAME test_hydrostatic_3d_deep_np2
+         COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 --oversubscribe
+                 $<TARGET_FILE:test_hydrostatic> --gtest_filter=*Column3DFortyDeep)
+set_tests_properties(test_hydrostatic_3d_deep_np2 PROPERTIES LABELS long TIMEOUT 3600 PROCESSORS 2
+                     ENVIRONMENT "OMPI_MCA_rmaps_base_oversubscribe=1")
 sisph_test(NAME test_dambreak SOURCES test_dambreak.cpp LIBS sisph::config sisph::solver
            LABELS validation TIMEOUT 1200)
 sisph_test(NAME test_channel_flows SOURCES test_channel_flows.cpp

@@ -125,6 +125,7 @@ void run_hydrostatic(const std::string& file, double t_end, double t_settle, Ref
   auto wall_dev = [&](int k, Reference r) {
     return wall_sum[k] / samples - rho * g * (r == Reference::Surface ? hs : hp);
   };
+  const ParticleCounts counts = sim.counts();  // collective: outside the rank-0 block
   if (comm_rank(MPI_COMM_WORLD) == 0) {
     std::printf(
         "H_s %.4f m, free-surface particles at %.4f m; wall pressure - rho g (H_p - z): "
@@ -137,8 +138,7 @@ void run_hydrostatic(const std::string& file, double t_end, double t_settle, Ref
         "  %ld steps of %g s in %.1f s (%.1f ms a step), %ld fluid and %ld wall particles, "
         "%d samples from t = %.3f s\n",
         sim.steps(), sim.last_dt(), wall_s, 1e3 * wall_s / static_cast<double>(sim.steps()),
-        static_cast<long>(sim.counts().fluid), static_cast<long>(sim.counts().wall), samples,
-        t_settle);
+        static_cast<long>(counts.fluid), static_cast<long>(counts.wall), samples, t_settle);
     for (std::size_t k = 0; k < np; ++k)
       if (scene.probes[k].type == ProbeSpec::Type::Pressure)
         std::printf("  %s: %.1f Pa, rho g (H_s - z) = %.1f Pa, rho g (H_p - z) = %.1f Pa\n",
@@ -186,6 +186,30 @@ std::vector<std::string> narrow_tank_2d(double width, double d0, double dt) {
   return ov;
 }
 
+/// The 3D scene's tank narrowed to a column `width` square holding water `depth` deep (walls 4
+/// spacings above it) at spacing d0 and step dt, the probes at the heights of the 2D scene's
+/// scaled by depth / 0.4 m on its axis, the height gauge there too.
+std::vector<std::string> column_3d(double width, double depth, double d0, double dt) {
+  const std::string w = std::to_string(width), xc = std::to_string(0.5 * width);
+  std::vector<std::string> ov = {
+      "particles.spacing=" + std::to_string(d0),
+      "time.dt=" + std::to_string(dt),
+      "domain.min=[-0.05,-0.05,-0.05]",
+      "domain.max=[" + std::to_string(width + 0.05) + "," + std::to_string(width + 0.05) + "," +
+          std::to_string(depth + 0.1) + "]",
+      "geometry.fluid.0.max=[" + w + "," + w + "," + std::to_string(depth) + "]",
+      "geometry.walls.0.max=[" + w + "," + w + "," + std::to_string(depth + 4 * d0) + "]",
+      "probes.5.x=" + xc};
+  const std::array<double, 5> z = {0.02, 0.10, 0.20, 0.30, 0.36};
+  for (std::size_t k = 0; k < z.size(); ++k) {
+    const std::string probe = "probes." + std::to_string(k),
+                      zk = std::to_string(z[k] * depth / 0.4);
+    ov.push_back(probe + ".at=[" + xc + "," + xc + "," + zk + "]");
+    ov.push_back(probe + ".name=p_z" + zk);
+  }
+  return ov;
+}
+
 }  // namespace
 
 // Settles by t = 10 sqrt(H/g) = 2.02 s, averaged to 2.5 s.
@@ -213,6 +237,15 @@ TEST(Hydrostatic, Tank2DStaysAtRestWithVelocityScaledShifting) {
 TEST(Hydrostatic, NarrowTank2DWallsAgainstSurface) {
   run_hydrostatic<2>("hydrostatic_2d.yaml", 2.1, 10.0 * std::sqrt(0.4 / 9.81), Reference::Surface,
                      Reference::Surface, narrow_tank_2d(0.04, 0.005, 2.5e-4));
+}
+
+// Issue 2 in 3D: 40 particles deep (d0 = 5 mm, H = 0.2 m in a column 6 x 6 particles across),
+// settled by 10 sqrt(H/g) = 1.43 s, averaged to 1.5 s, the probes against H_s (the offset is
+// 1.25 % of rho g H), the wall layers against H_p (against H_s they would be 1.25 % off, above
+// the 1 %). dt = 2.5e-4 s as in the 2D tank at this spacing. Too long for the CI (long tier).
+TEST(Hydrostatic, Column3DFortyDeep) {
+  run_hydrostatic<3>("hydrostatic_3d.yaml", 1.5, 10.0 * std::sqrt(0.2 / 9.81), Reference::Surface,
+                     Reference::Particles, column_3d(0.03, 0.2, 0.005, 2.5e-4));
 }
 
 // The 3D tank at d0 = 2 cm (6 x 6 x 20 fluid particles) so that the CI can afford it: averaged
