@@ -524,6 +524,22 @@ struct Simulation<D>::Impl {
     boundary_counts.markers_in_solid_max = std::max(boundary_counts.markers_in_solid_max, g[2]);
   }
 
+  /// For a guard: the description of the offending particle with the lowest global id over all
+  /// ranks (`mine`: this rank's lowest, the int64 maximum if none), written by its owner with
+  /// `describe` and broadcast; empty when no rank has one. Collective.
+  template <class F>
+  std::string first_offender(std::int64_t mine, F&& describe) const {
+    const std::int64_t first = all_min(comm, mine);
+    if (first == std::numeric_limits<std::int64_t>::max()) return {};
+    const int owner = all_min(comm, mine == first ? rank : nranks);
+    std::string what = rank == owner ? describe() : std::string();
+    long long len = static_cast<long long>(what.size());
+    MPI_Bcast(&len, 1, MPI_LONG_LONG, owner, comm);
+    what.resize(static_cast<std::size_t>(len));
+    MPI_Bcast(what.data(), static_cast<int>(len), MPI_CHAR, owner, comm);
+    return what;
+  }
+
   /// Without a contact model a body must not touch a wall or another body: stops the run when a
   /// moving (not fixed) body's surface comes within one spacing of the solid of a wall or of
   /// another body (the exact geometry w at the end of the step). Its outer particles sit d0/2
@@ -552,11 +568,7 @@ struct Simulation<D>::Impl {
         into = hit;
       }
     }
-    const std::int64_t first = all_min(comm, bad);
-    if (first == std::numeric_limits<std::int64_t>::max()) return;
-    const int owner = all_min(comm, bad == first ? rank : nranks);
-    std::string what;
-    if (rank == owner) {
+    const std::string what = first_offender(bad, [&] {
       std::ostringstream os;
       const auto& body = scene.bodies[static_cast<std::size_t>(P.tag[at])];
       os << "body '" << body.name << "' came within a particle spacing of ";
@@ -565,17 +577,14 @@ struct Simulation<D>::Impl {
       else
         os << "body '" << scene.bodies[static_cast<std::size_t>(into) - w.shapes.size()].name
            << "'";
-      os << " (its particle " << first << " at x = [";
+      os << " (its particle " << P.gid[at] << " at x = [";
       for (int a = 0; a < D; ++a) os << (a ? ", " : "") << P.x[at][a];
       os << "] is within " << -eps
-         << " m of that solid); sisph has no contact model yet, so bodies "
-            "must not touch walls or each other";
-      what = os.str();
-    }
-    long long len = static_cast<long long>(what.size());
-    MPI_Bcast(&len, 1, MPI_LONG_LONG, owner, comm);
-    what.resize(static_cast<std::size_t>(len));
-    MPI_Bcast(what.data(), static_cast<int>(len), MPI_CHAR, owner, comm);
+         << " m of that solid); sisph has no contact model yet, so "
+            "bodies must not touch walls or each other";
+      return os.str();
+    });
+    if (what.empty()) return;
     throw detail::StopError(what + ", " + where());
   }
 
@@ -597,25 +606,17 @@ struct Simulation<D>::Impl {
         bad = P.gid[i];
         at = i;
       }
-    const std::int64_t first = all_min(comm, bad);
-    if (first == std::numeric_limits<std::int64_t>::max()) return;
-    // The owner describes the particle; the others learn it through a broadcast.
-    const int owner = all_min(comm, bad == first ? rank : nranks);
-    std::string what;
-    if (rank == owner) {
+    const std::string what = first_offender(bad, [&] {
       std::ostringstream os;
       os << (std::isfinite(P.p[at]) ? "" : "pressure ") << (P.v[at].allFinite() ? "" : "velocity ")
          << (P.x[at].allFinite() ? "" : "position ") << "of "
-         << (P.kind[at] == Kind::Fluid ? "fluid" : "wall/body") << " particle " << first
+         << (P.kind[at] == Kind::Fluid ? "fluid" : "wall/body") << " particle " << P.gid[at]
          << " (on rank " << rank << ", at x = [";
       for (int a = 0; a < D; ++a) os << (a ? ", " : "") << P.x[at][a];
       os << "], p = " << P.p[at] << " Pa)";
-      what = os.str();
-    }
-    long long len = static_cast<long long>(what.size());
-    MPI_Bcast(&len, 1, MPI_LONG_LONG, owner, comm);
-    what.resize(static_cast<std::size_t>(len));
-    MPI_Bcast(what.data(), static_cast<int>(len), MPI_CHAR, owner, comm);
+      return os.str();
+    });
+    if (what.empty()) return;
     throw detail::StopError("non-finite " + what + " " + where());
   }
 
