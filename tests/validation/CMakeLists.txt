@@ -10,6 +10,10 @@ set_tests_properties(test_hydrostatic_shifting PROPERTIES LABELS validation TIME
 add_test(NAME test_hydrostatic_walls_2d COMMAND $<TARGET_FILE:test_hydrostatic>
                                                 --gtest_filter=*NarrowTank2DWallsAgainstSurface)
 set_tests_properties(test_hydrostatic_walls_2d PROPERTIES LABELS validation TIMEOUT 900)
+# Issue 2 in 3D within the CI: a layer 40 particles deep over a floor, periodic along x and y.
+add_test(NAME test_hydrostatic_layer_3d COMMAND $<TARGET_FILE:test_hydrostatic>
+                                                --gtest_filter=*Layer3DFortyDeep)
+set_tests_properties(test_hydrostatic_layer_3d PROPERTIES LABELS validation TIMEOUT 900)
 # The 3D tank (d0 = 2 cm, to 0.6 s) on 2 ranks.
 add_test(NAME test_hydrostatic_3d_np2
          COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 --oversubscribe
@@ -69,7 +73,8 @@ set_tests_properties(test_body_surge PROPERTIES LABELS validation TIMEOUT 900)
 
 # Run times (s, on the 2-core machine) as ctest's COST: on a clean clone, without timings of its
 # own yet, ctest starts the longest tests first and the two cores stay busy to the end.
-foreach(entry test_bodies_np2:60 test_hydrostatic:50 test_hydrostatic_walls_2d:50
+foreach(entry test_hydrostatic_layer_3d:120 test_bodies_np2:60 test_hydrostatic:50
+        test_hydrostatic_walls_2d:50
         test_channel_flows:50 test_bodies_3d_np2:60 test_hydrostatic_3d_np2:40
         test_wall_penetration_np4:37 test_wall_penetration_np1:30
         test_body_ranks_np4:27 test_dambreak:25 test_submerged_box:16 test_submerged_cylinder:15

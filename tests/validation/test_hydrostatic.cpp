@@ -13,6 +13,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 #include "sisph/config/scene_loader.hpp"
 #include "sisph/core/mpi.hpp"
@@ -71,6 +72,7 @@ void run_hydrostatic(const std::string& file, double t_end, double t_settle, Ref
   // (its time average less rho g H_ref is the mean deviation from rho g (H_ref - z_w)).
   std::array<double, 2> wall_sum{0.0, 0.0};  // bottom, side
   double hp_sum = 0.0, rms_max = 0.0, speed_max = 0.0;
+  bool has_sides = false;
   const auto start = std::chrono::steady_clock::now();
   while (sim.time() < t_end - 1e-9) {
     sim.step();
@@ -111,7 +113,10 @@ void run_hydrostatic(const std::string& file, double t_end, double t_settle, Ref
       }
     }
     wall_sum[0] += all_sum(MPI_COMM_WORLD, dev_bottom) / all_sum(MPI_COMM_WORLD, n_bottom);
-    wall_sum[1] += all_sum(MPI_COMM_WORLD, dev_side) / all_sum(MPI_COMM_WORLD, n_side);
+    // A layer periodic along the horizontal axes has no side walls.
+    const double sides = all_sum(MPI_COMM_WORLD, n_side);
+    has_sides = sides > 0.0;
+    if (has_sides) wall_sum[1] += all_sum(MPI_COMM_WORLD, dev_side) / sides;
   }
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -125,14 +130,18 @@ void run_hydrostatic(const std::string& file, double t_end, double t_settle, Ref
   auto wall_dev = [&](int k, Reference r) {
     return wall_sum[k] / samples - rho * g * (r == Reference::Surface ? hs : hp);
   };
+  auto side = [&](Reference r) {
+    return has_sides ? wall_dev(1, r) : std::numeric_limits<double>::quiet_NaN();
+  };
   const ParticleCounts counts = sim.counts();  // collective: outside the rank-0 block
   if (comm_rank(MPI_COMM_WORLD) == 0) {
     std::printf(
         "H_s %.4f m, free-surface particles at %.4f m; wall pressure - rho g (H_p - z): "
         "bottom %.2f Pa, side %.2f Pa; - rho g (H_s - z): bottom %.2f Pa, side %.2f Pa (1 %% "
-        "of rho g H = %.1f Pa); speed RMS at most %.3g %%, max %.3g %% of sqrt(g H)\n",
-        hs, hp, wall_dev(0, Reference::Particles), wall_dev(1, Reference::Particles),
-        wall_dev(0, Reference::Surface), wall_dev(1, Reference::Surface), 0.01 * rho * g * H,
+        "of rho g H = %.1f Pa; no side walls: nan); speed RMS at most %.3g %%, max %.3g %% of "
+        "sqrt(g H)\n",
+        hs, hp, wall_dev(0, Reference::Particles), side(Reference::Particles),
+        wall_dev(0, Reference::Surface), side(Reference::Surface), 0.01 * rho * g * H,
         100.0 * rms_max / c, 100.0 * speed_max / c);
     std::printf(
         "  %ld steps of %g s in %.1f s (%.1f ms a step), %ld fluid and %ld wall particles, "
@@ -148,7 +157,9 @@ void run_hydrostatic(const std::string& file, double t_end, double t_settle, Ref
   }
   const char* wall_ref = walls == Reference::Surface ? " against H_s" : " against H_p";
   EXPECT_LT(std::abs(wall_dev(0, walls)), 0.01 * rho * g * H) << "bottom wall pressure" << wall_ref;
-  EXPECT_LT(std::abs(wall_dev(1, walls)), 0.01 * rho * g * H) << "side wall pressure" << wall_ref;
+  if (has_sides) {
+    EXPECT_LT(std::abs(wall_dev(1, walls)), 0.01 * rho * g * H) << "side wall pressure" << wall_ref;
+  }
   // The method puts p = 0 at the free-surface particles, half a spacing below the surface the
   // height probe reports: the probes are that much (rho g d0 / 2) below rho g (H_s - z), 1.2 % of
   // rho g H at d0 = 1 cm, 2.5 % at 2 cm: every run checks that H_p is the surface less half a
@@ -246,6 +257,16 @@ TEST(Hydrostatic, NarrowTank2DWallsAgainstSurface) {
 TEST(Hydrostatic, Column3DFortyDeep) {
   run_hydrostatic<3>("hydrostatic_3d.yaml", 1.5, 10.0 * std::sqrt(0.2 / 9.81), Reference::Surface,
                      Reference::Particles, column_3d(0.03, 0.2, 0.005, 2.5e-4));
+}
+
+// Issue 2 in 3D in the CI: a layer 40 particles deep (d0 = 2.5 mm, H = 0.1 m) over a floor,
+// periodic along x and y (inputs/hydrostatic_layer_3d.yaml, 8 x 8 x 40 fluid particles), settled
+// by 10 sqrt(H/g) = 1.01 s, averaged to 1.1 s; the probes against H_s, the floor against H_p (the
+// half-spacing offset, 1.25 % of rho g H, is above the walls' 1 %). No side walls: those are in
+// Tank3D and Column3DFortyDeep.
+TEST(Hydrostatic, Layer3DFortyDeep) {
+  run_hydrostatic<3>("hydrostatic_layer_3d.yaml", 1.1, 10.0 * std::sqrt(0.1 / 9.81),
+                     Reference::Surface, Reference::Particles);
 }
 
 // The 3D tank at d0 = 2 cm (6 x 6 x 20 fluid particles) so that the CI can afford it: averaged
