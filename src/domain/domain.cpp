@@ -504,14 +504,14 @@ void Domain<D>::migrate(Particles<D>& particles) {
 }
 
 template <int D>
-Halo<D> Domain<D>::build_halo(Particles<D>& particles, double width) {
+Halo<D> Domain<D>::build_halo(Particles<D>& particles, const Vec<D>& width) {
   auto& m = *impl_;
   if (!m.migrated) throw std::logic_error("Domain::build_halo called before migrate()");
-  if (!(width >= 0) || !std::isfinite(width))
+  if (!(width.array() >= 0).all() || !width.allFinite())
     throw std::invalid_argument("Domain::build_halo: width must be finite and >= 0");
   for (int k = 0; k < D; ++k)
-    if (m.periodic[static_cast<std::size_t>(k)] && width >= m.length[k])
-      throw std::invalid_argument("Domain::build_halo: width " + std::to_string(width) +
+    if (m.periodic[static_cast<std::size_t>(k)] && width[k] >= m.length[k])
+      throw std::invalid_argument("Domain::build_halo: width " + std::to_string(width[k]) +
                                   " must be smaller than the periodic length " +
                                   std::to_string(m.length[k]) +
                                   " (only images one period away are made)");
@@ -551,7 +551,7 @@ Halo<D> Domain<D>::build_halo(Particles<D>& particles, double width) {
   double scale = 0;
   for (int k = 0; k < D; ++k)
     scale = std::max({scale, std::abs(m.box.lo[k]), std::abs(m.box.hi[k]), m.length[k]});
-  const double pad = width + 1e-9 * scale;
+  const Vec<D> pad = width.array() + 1e-9 * scale;
 
   struct Item {
     int rank;
@@ -568,7 +568,7 @@ Halo<D> Domain<D>::build_halo(Particles<D>& particles, double width) {
         // Only images whose box reaches into the domain can be anybody's ghost.
         bool near = true;
         for (int k = 0; k < D; ++k)
-          if (shifts[si][k] != 0 && (y[k] < m.box.lo[k] - pad || y[k] > m.box.hi[k] + pad))
+          if (shifts[si][k] != 0 && (y[k] < m.box.lo[k] - pad[k] || y[k] > m.box.hi[k] + pad[k]))
             near = false;
         if (!near) continue;
       }
@@ -577,8 +577,8 @@ Halo<D> Domain<D>::build_halo(Particles<D>& particles, double width) {
         m.procs[0] = 0;
       } else {
         for (int k = 0; k < D; ++k) {
-          lo3[k] = y[k] - pad;
-          hi3[k] = y[k] + pad;
+          lo3[k] = y[k] - pad[k];
+          hi3[k] = y[k] + pad[k];
         }
         check_zoltan(Zoltan_LB_Box_Assign(m.zz, lo3[0], lo3[1], lo3[2], hi3[0], hi3[1], hi3[2],
                                           m.procs.data(), &nprocs),

@@ -117,6 +117,24 @@ struct Simulation<D>::Impl {
     surface.assign(P.n_owned, 0);
   }
 
+  /// The halo's width along each axis. A marker lies up to 2 reach from its wall particle along
+  /// the wall's normal and interpolates from a support around it: support + 2 reach. Box and tank
+  /// walls have no extent (no face) along a periodic axis, so without other walls or bodies no
+  /// normal points along one and a support does there: a periodic layer would otherwise carry
+  /// images of nearly a whole period on each side (docs/performance.md).
+  [[nodiscard]] Vec<D> halo_width() const {
+    if (walls0.shapes.empty()) return Vec<D>::Constant(support);
+    Vec<D> w = Vec<D>::Constant(support + 2.0 * marker_reach);
+    bool faces_only = walls0.bodies.empty();
+    for (const auto& sh : walls0.shapes)
+      if (sh.type != WallShape<D>::Type::Box && sh.type != WallShape<D>::Type::Tank)
+        faces_only = false;
+    if (faces_only)
+      for (int a = 0; a < D; ++a)
+        if (scene.domain.periodic[static_cast<std::size_t>(a)]) w[a] = support;
+    return w;
+  }
+
   /// Migration, particle order along a Morton curve, halo and neighbour list: once per step.
   void rebuild_neighbours() {
     {
@@ -131,8 +149,7 @@ struct Simulation<D>::Impl {
         return key[a] != key[b] ? key[a] < key[b] : P.gid[a] < P.gid[b];
       });
       P.for_each_field([&](auto& a) { detail::permute(a, perm); });
-      // A marker lies up to 2 reach inside the fluid and interpolates from a support around it.
-      halo = domain.build_halo(P, walls0.shapes.empty() ? support : support + 2.0 * marker_reach);
+      halo = domain.build_halo(P, halo_width());
     }
     detail::PhaseTimer timer(times.neighbours, detail::step_events().neighbours);
     nl = build_neighbour_list<D>(std::span<const Vec<D>>(P.x), P.n_owned, support);

@@ -355,10 +355,11 @@ TYPED_TEST(DomainTest, BalanceAndGhostVolumeOnLattice) {
 /// every image shift, a ghost exactly when the shifted position is within `width` of this rank's
 /// sub-domain (and it is not the particle itself).
 template <int D>
-void check_halo_against_brute_force(const std::array<bool, 3>& periodic, double width,
+void check_halo_against_brute_force(const std::array<bool, 3>& periodic, const Vec<D>& width,
                                     std::int64_t n) {
   SCOPED_TRACE("periodic " + std::to_string(periodic[0]) + std::to_string(periodic[1]) +
-               std::to_string(periodic[2]) + ", width " + std::to_string(width));
+               std::to_string(periodic[2]) + ", width " + std::to_string(width[0]) + " ... " +
+               std::to_string(width[D - 1]));
   const DomainParams params = make_params(periodic);
   Domain<D> domain(MPI_COMM_WORLD, params);
   const Box<D>& box = domain.box();
@@ -428,15 +429,28 @@ void check_halo_against_brute_force(const std::array<bool, 3>& periodic, double 
 TYPED_TEST(DomainTest, HaloMatchesBruteForce) {
   constexpr int D = TypeParam::value;
   const std::int64_t n = D == 2 ? 1500 : 2500;
-  check_halo_against_brute_force<D>({false, false, false}, 0.07, n);
+  check_halo_against_brute_force<D>({false, false, false}, Vec<D>::Constant(0.07), n);
   // Wider than a 4-rank slab (0.5): ghosts from non-adjacent ranks.
-  check_halo_against_brute_force<D>({false, false, false}, 0.7, n);
-  check_halo_against_brute_force<D>({true, false, false}, 0.07, n);
-  check_halo_against_brute_force<D>({true, false, false}, 0.7, n);
-  check_halo_against_brute_force<D>({true, true, true}, 0.07, n);
+  check_halo_against_brute_force<D>({false, false, false}, Vec<D>::Constant(0.7), n);
+  check_halo_against_brute_force<D>({true, false, false}, Vec<D>::Constant(0.07), n);
+  check_halo_against_brute_force<D>({true, false, false}, Vec<D>::Constant(0.7), n);
+  check_halo_against_brute_force<D>({true, true, true}, Vec<D>::Constant(0.07), n);
   // Nearly the shortest period (0.5 in 3D): a particle can be imaged both ways to one rank.
-  check_halo_against_brute_force<D>({true, true, true}, 0.45, n);
-  check_halo_against_brute_force<D>({false, true, true}, 0.2, n);
+  check_halo_against_brute_force<D>({true, true, true}, Vec<D>::Constant(0.45), n);
+  check_halo_against_brute_force<D>({false, true, true}, Vec<D>::Constant(0.2), n);
+}
+
+// A width of its own along each axis (the solver's narrower halo along periodic axes).
+TYPED_TEST(DomainTest, HaloWithPerAxisWidthMatchesBruteForce) {
+  constexpr int D = TypeParam::value;
+  const std::int64_t n = D == 2 ? 1500 : 2500;
+  Vec<D> narrow_x = Vec<D>::Constant(0.3);
+  narrow_x[0] = 0.07;
+  check_halo_against_brute_force<D>({true, false, false}, narrow_x, n);
+  check_halo_against_brute_force<D>({false, false, false}, narrow_x, n);
+  Vec<D> narrow_last = Vec<D>::Constant(0.07);
+  narrow_last[D - 1] = 0.45;
+  check_halo_against_brute_force<D>({true, true, true}, narrow_last, n);
 }
 
 TYPED_TEST(DomainTest, PeriodicHaloGatherScatter) {
@@ -541,7 +555,7 @@ TYPED_TEST(DomainTest, EmptyAndTinySets) {
   expect_migrated(domain, few, 3, params);
   const Halo<D> halo = domain.build_halo(few, 0.3);
   EXPECT_EQ(few.size(), few.n_owned + halo.n_ghost());
-  check_halo_against_brute_force<D>({true, true, false}, 0.3, 3);
+  check_halo_against_brute_force<D>({true, true, false}, Vec<D>::Constant(0.3), 3);
 }
 
 TYPED_TEST(DomainTest, ParticleOutsideNonPeriodicSideThrowsOnAllRanks) {

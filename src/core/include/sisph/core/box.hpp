@@ -16,6 +16,8 @@ struct Box {
   [[nodiscard]] Box grown(double margin) const {
     return Box{lo.array() - margin, hi.array() + margin};
   }
+  /// Grown by margin[k] along each axis k.
+  [[nodiscard]] Box grown(const Vec<D>& margin) const { return Box{lo - margin, hi + margin}; }
 };
 
 }  // namespace sisph

@@ -32,7 +32,11 @@ class Domain {
   /// Appends ghosts: a copy of every particle (owned by any rank) within `width` of this rank's
   /// sub-domain, and periodic images within `width` of the box; returns the plan that refreshes any
   /// field of those ghosts. Call after migrate(), once per neighbour rebuild.
-  Halo<D> build_halo(Particles<D>& particles, double width);
+  Halo<D> build_halo(Particles<D>& particles, double width) {
+    return build_halo(particles, Vec<D>::Constant(width));
+  }
+  /// As above with a width of its own along each axis (width[k] along axis k).
+  Halo<D> build_halo(Particles<D>& particles, const Vec<D>& width);
 
   /// Number of times the particles were re-partitioned (Zoltan LB_Partition calls).
   [[nodiscard]] int repartition_count() const;
