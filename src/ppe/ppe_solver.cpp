@@ -154,6 +154,14 @@ std::string fmt_g(double v) {
   std::snprintf(b, sizeof b, "%.3g", v);
   return b;
 }
+
+/// The local entries of v into out.
+void copy_out(Vec v, std::span<double> out) {
+  const PetscScalar* ra = nullptr;
+  check(VecGetArrayRead(v, &ra), "VecGetArrayRead");
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = ra[i];
+  check(VecRestoreArrayRead(v, &ra), "VecRestoreArrayRead");
+}
 }  // namespace
 
 void PpeSolver::Impl::run_ksp(SolveStats& st, Vec rhs, Vec sol) {
@@ -238,20 +246,10 @@ void PpeSolver::Impl::finish_pinned(double b_row, std::span<double> xsol) {
   PetscScalar sum = 0;
   check(VecSum(x, &sum), "VecSum");
   check(VecShift(x, -sum / static_cast<double>(n_global)), "VecShift");
-  const PetscScalar* ra = nullptr;
-  check(VecGetArrayRead(x, &ra), "VecGetArrayRead");
-  for (std::size_t i = 0; i < xsol.size(); ++i) xsol[i] = ra[i];
-  check(VecRestoreArrayRead(x, &ra), "VecRestoreArrayRead");
+  copy_out(x, xsol);
 }
 
 namespace {
-
-void copy_out(Vec v, std::span<double> out) {
-  const PetscScalar* ra = nullptr;
-  check(VecGetArrayRead(v, &ra), "VecGetArrayRead");
-  for (std::size_t i = 0; i < out.size(); ++i) out[i] = ra[i];
-  check(VecRestoreArrayRead(v, &ra), "VecRestoreArrayRead");
-}
 
 /// Which entries of a LinearSystem a matrix takes.
 enum class Part {

@@ -49,6 +49,7 @@ struct Simulation<D>::Impl {
   double grad_volume;  ///< V times the lattice normalisation of gradient and divergence
   double repulsion_strength;  ///< D of the wall repulsion [m^2/s^2]
   double marker_reach;        ///< wall particles deeper than this have no marker
+  Vec<D> halo_widths;         ///< the halo's width along each axis, fixed for the run
   WallSet<D> walls0;          ///< wall geometry at t = 0 (indexed by particle tag)
   BodyCoupling<D> coupling;   ///< the rigid bodies (the same on every rank)
   MarkerStencil<D> markers;   ///< virtual markers of this step (built with the neighbour list)
@@ -108,6 +109,7 @@ struct Simulation<D>::Impl {
     repulsion_strength = 2.0 * gravity.norm() * height;
     marker_reach = support;
     walls0 = wall_set<D>(scene);
+    halo_widths = halo_width();
     if (checkpoint.empty())
       P = generate_particles<D>(comm, scene);
     else
@@ -149,7 +151,7 @@ struct Simulation<D>::Impl {
         return key[a] != key[b] ? key[a] < key[b] : P.gid[a] < P.gid[b];
       });
       P.for_each_field([&](auto& a) { detail::permute(a, perm); });
-      halo = domain.build_halo(P, halo_width());
+      halo = domain.build_halo(P, halo_widths);
     }
     detail::PhaseTimer timer(times.neighbours, detail::step_events().neighbours);
     nl = build_neighbour_list<D>(std::span<const Vec<D>>(P.x), P.n_owned, support);
