@@ -201,6 +201,15 @@ std::string fmt(double v) {
   return std::string(buf.data(), res.ptr);
 }
 
+/// A coordinate for a message: 12 significant digits, so that a computed position (a tank's outer
+/// face, min - layers * spacing) reads -0.15, not -0.15000000000000002.
+std::string fmt_coordinate(double v) {
+  std::array<char, 64> buf{};
+  const auto res =
+      std::to_chars(buf.data(), buf.data() + buf.size(), v, std::chars_format::general, 12);
+  return std::string(buf.data(), res.ptr);
+}
+
 std::string join(std::span<const std::string_view> items) {
   std::string out;
   for (const auto& s : items) {
@@ -690,8 +699,9 @@ void check_inside(const Reader& r, const Item& it, const Vec3& p, const DomainPa
                   int dim) {
   for (int d = 0; d < dim; ++d)
     if (p[d] < dom.lo[d] || p[d] > dom.hi[d])
-      r.fail(it, std::string(kAxis[d]) + " = " + fmt(p[d]) + " lies outside the domain, whose " +
-                     kAxis[d] + " range is [" + fmt(dom.lo[d]) + ", " + fmt(dom.hi[d]) + "]");
+      r.fail(it, std::string(kAxis[d]) + " = " + fmt_coordinate(p[d]) +
+                     " lies outside the domain, whose " + kAxis[d] + " range is [" +
+                     fmt(dom.lo[d]) + ", " + fmt(dom.hi[d]) + "]");
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -983,7 +993,8 @@ void read_geometry(const Reader& r, const MapView& root, Scene& s) {
             {"type", "min", "max", "layers", "open_top", "slip", "motion"});
         m.restrict_to(keys, "a 'tank' wall");
       }
-      wall.min = r.vector(m.need("min"), dim);
+      const Item min_item = m.need("min");
+      wall.min = r.vector(min_item, dim);
       const Item max_item = m.need("max");
       wall.max = r.vector(max_item, dim);
       check_box(r, max_item, wall.min, wall.max, dim);
@@ -1001,7 +1012,7 @@ void read_geometry(const Reader& r, const MapView& root, Scene& s) {
         }
       }
       try {
-        check_inside(r, max_item, outer_lo, s.domain, dim);
+        check_inside(r, min_item, outer_lo, s.domain, dim);
         check_inside(r, max_item, outer_hi, s.domain, dim);
       } catch (const InputError& e) {
         throw InputError(std::string(e.what()) +
