@@ -154,7 +154,12 @@ struct Simulation<D>::Impl {
       halo = domain.build_halo(P, halo_widths);
     }
     detail::PhaseTimer timer(times.neighbours, detail::step_events().neighbours);
-    nl = build_neighbour_list<D>(std::span<const Vec<D>>(P.x), P.n_owned, support);
+    // Wall and body rows list only fluid: they take their pressure and velocity from it, and no
+    // loop uses their wall or body neighbours (the markers have a stencil of their own).
+    std::vector<std::uint8_t> fluid(P.x.size());
+    for (std::size_t i = 0; i < fluid.size(); ++i) fluid[i] = P.kind[i] == Kind::Fluid ? 1 : 0;
+    nl = build_neighbour_list<D>(std::span<const Vec<D>>(P.x), P.n_owned, support,
+                                 std::span<const std::uint8_t>(fluid));
     with_kernel<D>(kernel, [&](const auto& k) {
       markers =
           build_marker_stencil<D>(std::span<const Vec<D>>(P.x), std::span<const Kind>(P.kind),

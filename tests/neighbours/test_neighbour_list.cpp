@@ -7,26 +7,50 @@
 
 using namespace sisph;
 
+/// With `primary_fraction` > 0, a random share of the points is primary and the rows of the
+/// others must hold only their primary neighbours.
 template <int D>
-void check_against_brute_force(std::size_t n, std::size_t n_query, double cutoff, unsigned seed) {
+void check_against_brute_force(std::size_t n, std::size_t n_query, double cutoff, unsigned seed,
+                               double primary_fraction = 0.0) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(-1.0, 2.0);
   std::vector<Vec<D>> x(n);
   for (auto& p : x)
     for (int k = 0; k < D; ++k) p[k] = u(rng);
-  const auto nl = build_neighbour_list<D>(std::span<const Vec<D>>(x), n_query, cutoff);
+  std::vector<std::uint8_t> primary;
+  if (primary_fraction > 0.0) {
+    std::bernoulli_distribution pick(primary_fraction);
+    primary.resize(n);
+    for (auto& f : primary) f = pick(rng) ? 1 : 0;
+  }
+  const auto nl = build_neighbour_list<D>(std::span<const Vec<D>>(x), n_query, cutoff,
+                                          std::span<const std::uint8_t>(primary));
   ASSERT_EQ(nl.n_rows(), n_query);
+  std::size_t filtered_rows = 0;
   for (std::size_t i = 0; i < n_query; ++i) {
+    const bool only_primary = !primary.empty() && !primary[i];
+    filtered_rows += only_primary;
     std::vector<std::uint32_t> expect;
     for (std::size_t j = 0; j < n; ++j)
-      if (j != i && (x[i] - x[j]).norm() < cutoff) expect.push_back(static_cast<std::uint32_t>(j));
+      if (j != i && (x[i] - x[j]).norm() < cutoff && (!only_primary || primary[j]))
+        expect.push_back(static_cast<std::uint32_t>(j));
     const auto row = nl.row(i);
     ASSERT_EQ(std::vector<std::uint32_t>(row.begin(), row.end()), expect) << "row " << i;
+  }
+  if (primary_fraction > 0.0) {
+    EXPECT_GT(filtered_rows, n_query / 10);
   }
 }
 
 TEST(NeighbourList, EqualsBruteForce2D) { check_against_brute_force<2>(3000, 2000, 0.11, 1); }
 TEST(NeighbourList, EqualsBruteForce3D) { check_against_brute_force<3>(3000, 3000, 0.23, 2); }
+// Wall and body rows list only the fluid (the solver's primary points).
+TEST(NeighbourList, RowsOfOtherPointsHoldOnlyPrimaryNeighbours2D) {
+  check_against_brute_force<2>(3000, 2000, 0.11, 4, 0.6);
+}
+TEST(NeighbourList, RowsOfOtherPointsHoldOnlyPrimaryNeighbours3D) {
+  check_against_brute_force<3>(3000, 3000, 0.23, 5, 0.3);
+}
 TEST(NeighbourList, LargeCutoffSingleCell) { check_against_brute_force<2>(200, 200, 5.0, 3); }
 TEST(NeighbourList, Empty) {
   std::vector<Vec<3>> x;

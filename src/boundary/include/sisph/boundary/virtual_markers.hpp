@@ -121,7 +121,7 @@ MarkerStencil<D> build_marker_stencil(std::span<const Vec<D>> x, std::span<const
     if (kind[i] != Kind::Fluid && tag[i] >= 0 && surface < walls.size()) {
       // The nearest surface point whose marker is wet (a box's face towards the fluid).
       bool found = false;
-      double wet = 0.0;
+      double wet = 0.0, kept_wet = 0.0;  // the kept marker's fluid kernel sum
       for (const auto& sp : walls.surface_candidates(surface, x[i], eps)) {
         if ((sp.point - x[i]).norm() >= reach) break;
         const Vec<D> xm = 2.0 * sp.point - x[i];
@@ -139,6 +139,7 @@ MarkerStencil<D> build_marker_stencil(std::span<const Vec<D>> x, std::span<const
         if (!found || wet >= min_wetness) {
           st.marker[i] = xm;
           st.normal[i] = sp.normal;
+          kept_wet = wet;
         }
         found = true;
         if (wet >= min_wetness) break;
@@ -152,8 +153,8 @@ MarkerStencil<D> build_marker_stencil(std::span<const Vec<D>> x, std::span<const
         const bool covered = in >= 0 && static_cast<std::size_t>(in) != surface;
         if (covered) ++st.markers_in_solid;
         if (D == 3 && !covered) {
-          // `wet` belongs to the last candidate tried; the marker kept may be another one.
-          const double fluid_sum = wet >= min_wetness ? wet : kernel_sum(grid, xf, xm);
+          // The kept marker's sum, not `wet`: that belongs to the last candidate tried.
+          const double fluid_sum = kept_wet;
           // Dry: fluid_sum < full - fluid_sum - solid_sum; the solid sum only where it decides.
           if (fluid_sum == 0.0)
             st.dry[i] = 1;

@@ -54,15 +54,20 @@ class CellGrid {
       cell_points_[fill[cell_of[i]]++] = static_cast<std::uint32_t>(i);
   }
 
-  /// Calls f(j) for every point j in the cells around position xi (3^D cells).
+  /// Calls f(j) for every point j in the cells around position xi (3^D cells, those of them in
+  /// the grid). A position more than a cell outside the points' bounding box has none: a query
+  /// far from the points (a dry wall particle against the grid of the fluid) costs nothing,
+  /// instead of a search of the cells at the edge of the box.
   template <class F>
   void for_each_candidate(const Vec<D>& xi, F&& f) const {
     if (cell_points_.empty()) return;
-    const auto c = coords(xi);
     std::array<long, 3> lo{0, 0, 0}, hi{0, 0, 0};
     for (int k = 0; k < D; ++k) {
-      lo[k] = std::max<long>(0, c[k] - 1);
-      hi[k] = std::min<long>(dims_[k] - 1, c[k] + 1);
+      const double q = std::floor((xi[k] - lo_[k]) / cell_);
+      if (!(q >= -1.0 && q <= static_cast<double>(dims_[k]))) return;  // also NaN
+      const auto c = static_cast<long>(q);
+      lo[k] = std::max<long>(0, c - 1);
+      hi[k] = std::min<long>(dims_[k] - 1, c + 1);
     }
     std::array<long, 3> q{0, 0, 0};
     for (q[0] = lo[0]; q[0] <= hi[0]; ++q[0])
@@ -96,19 +101,41 @@ class CellGrid {
 };
 
 /// Neighbours within `cutoff` (strictly closer) of each of the first n_query points of x, among all
-/// points of x; rows list neighbours in increasing index order.
+/// points of x; rows list neighbours in increasing index order. With `primary` (one flag per point
+/// of x, owned and ghost), the row of a point that is not primary holds only its primary
+/// neighbours: the solver passes the fluid, so that a wall or body particle's row lists the fluid
+/// it takes its pressure from and the walls' thick layers, most of them dry, cost no pair work
+/// (docs/performance.md).
 template <int D>
-NeighbourList build_neighbour_list(std::span<const Vec<D>> x, std::size_t n_query, double cutoff) {
+NeighbourList build_neighbour_list(std::span<const Vec<D>> x, std::size_t n_query, double cutoff,
+                                   std::span<const std::uint8_t> primary = {}) {
   NeighbourList nl;
   nl.offsets.assign(n_query + 1, 0);
   const CellGrid<D> grid(x, cutoff);
   const double c2 = cutoff * cutoff;
+  // The other rows search a grid of the primary points alone: a dry wall particle finds no
+  // candidates at all.
+  const bool filter = !primary.empty();
+  std::vector<std::uint32_t> primary_index;
+  std::vector<Vec<D>> primary_x;
+  if (filter)
+    for (std::size_t j = 0; j < x.size(); ++j)
+      if (primary[j]) {
+        primary_index.push_back(static_cast<std::uint32_t>(j));
+        primary_x.push_back(x[j]);
+      }
+  const CellGrid<D> primary_grid(std::span<const Vec<D>>(primary_x), cutoff);
   std::vector<std::uint32_t> row;
   for (std::size_t i = 0; i < n_query; ++i) {
     row.clear();
-    grid.for_each_candidate(x[i], [&](std::uint32_t j) {
-      if (j != i && (x[i] - x[j]).squaredNorm() < c2) row.push_back(j);
-    });
+    if (filter && !primary[i])
+      primary_grid.for_each_candidate(x[i], [&](std::uint32_t c) {
+        if ((x[i] - primary_x[c]).squaredNorm() < c2) row.push_back(primary_index[c]);
+      });
+    else
+      grid.for_each_candidate(x[i], [&](std::uint32_t j) {
+        if (j != i && (x[i] - x[j]).squaredNorm() < c2) row.push_back(j);
+      });
     std::sort(row.begin(), row.end());
     nl.index.insert(nl.index.end(), row.begin(), row.end());
     nl.offsets[i + 1] = static_cast<std::uint32_t>(nl.index.size());
