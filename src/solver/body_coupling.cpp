@@ -1,5 +1,6 @@
 #include "sisph/solver/body_coupling.hpp"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 
@@ -81,6 +82,7 @@ void BodyCoupling<D>::begin_step(double dt) {
   dt_ = dt;
   iteration_ = 0;
   last_residual_.clear();
+  last_g_.clear();
   omega_ = std::min(omega_, 1.0);
   make_trials();
 }
@@ -189,19 +191,59 @@ bool BodyCoupling<D>::converged_or_update() {
     ++unconverged_steps_;
     return finish();
   }
-  // Aitken's dynamic relaxation (Irons & Tuck; Kuettler & Wall 2008) of the fixed point
-  // Q <- H(Q) + m g, on the residuals scaled to accelerations.
+  // The fixed point y <- g(y) = y + R(y) on the load scaled to accelerations, y = Q scale.
+  const std::size_t n = r.size();
+  std::vector<double> g(n);
+  for (std::size_t j = 0; j < n; ++j) g[j] = load_[j] * scale_[j] + r[j];
   if (!last_residual_.empty()) {
+    // Aitken's dynamic relaxation factor (Irons & Tuck; Kuettler & Wall 2008), for a first
+    // update without secants.
     double num = 0.0, den = 0.0;
-    for (std::size_t j = 0; j < r.size(); ++j) {
-      const double d = r[j] - last_residual_[j];
-      num += last_residual_[j] * d;
-      den += d * d;
+    std::vector<double> dr(n), dg(n);
+    for (std::size_t j = 0; j < n; ++j) {
+      dr[j] = r[j] - last_residual_[j];
+      dg[j] = g[j] - last_g_[j];
+      num += last_residual_[j] * dr[j];
+      den += dr[j] * dr[j];
     }
-    if (den > 0.0) omega_ = std::clamp(-omega_ * num / den, 1e-3, 1.5);
+    if (den > 0.0) {
+      omega_ = std::clamp(-omega_ * num / den, 1e-3, 1.5);
+      secant_r_.push_back(std::move(dr));
+      secant_g_.push_back(std::move(dg));
+      if (secant_r_.size() > 2 * n) {
+        secant_r_.erase(secant_r_.begin());
+        secant_g_.erase(secant_g_.begin());
+      }
+    }
   }
-  for (std::size_t j = 0; j < r.size(); ++j) load_[j] += omega_ * r[j] / scale_[j];
   last_residual_ = r;
+  last_g_ = g;
+  std::vector<double> y(n);
+  if (secant_r_.empty()) {
+    for (std::size_t j = 0; j < n; ++j) y[j] = load_[j] * scale_[j] + omega_ * r[j];
+  } else {
+    // Anderson mixing (Walker & Ni 2011; IQN-ILS, Degroote et al. 2009): the combination gamma of
+    // the secants that best cancels R, y = g - dG gamma. The load enters the PPE linearly (the
+    // body's velocity and acceleration at its particles), so on the secants of one step this is
+    // Newton's method, exact after as many secants as unknowns; the columns of earlier steps
+    // approximate the same added-mass response. Least squares by a complete orthogonal
+    // decomposition: a secant that depends on the others (a fixed degree of freedom, an old
+    // column the new ones repeat) drops out.
+    const auto m = static_cast<Eigen::Index>(secant_r_.size());
+    Eigen::MatrixXd dR(static_cast<Eigen::Index>(n), m), dG(static_cast<Eigen::Index>(n), m);
+    for (Eigen::Index c = 0; c < m; ++c)
+      for (std::size_t j = 0; j < n; ++j) {
+        dR(static_cast<Eigen::Index>(j), c) = secant_r_[static_cast<std::size_t>(c)][j];
+        dG(static_cast<Eigen::Index>(j), c) = secant_g_[static_cast<std::size_t>(c)][j];
+      }
+    const Eigen::Map<const Eigen::VectorXd> rv(r.data(), static_cast<Eigen::Index>(n));
+    Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(dR);
+    cod.setThreshold(1e-10);
+    const Eigen::VectorXd gamma = cod.solve(rv);
+    const Eigen::VectorXd step = dG * gamma;
+    for (std::size_t j = 0; j < n; ++j) y[j] = g[j] - step[static_cast<Eigen::Index>(j)];
+  }
+  for (std::size_t j = 0; j < n; ++j) load_[j] = y[j] / scale_[j];
   make_trials();
   return false;
 }
@@ -238,13 +280,22 @@ std::vector<double> BodyCoupling<D>::pack() const {
     out.push_back(angle_[b].last_sample());
   }
   out.push_back(omega_);
+  // The secants the next step starts from.
+  out.push_back(static_cast<double>(secant_r_.size()));
+  for (std::size_t c = 0; c < secant_r_.size(); ++c) {
+    out.insert(out.end(), secant_r_[c].begin(), secant_r_[c].end());
+    out.insert(out.end(), secant_g_[c].begin(), secant_g_[c].end());
+  }
   return out;
 }
 
 template <int D>
 void BodyCoupling<D>::unpack(const std::vector<double>& state) {
   constexpr std::size_t per = D + (D == 2 ? 1 : 4) + D + nt + nq + 2;
-  if (state.size() != per * bodies_.size() + 1)
+  const std::size_t head = per * bodies_.size() + 1, n = load_.size();
+  const std::size_t columns =
+      state.size() > head ? static_cast<std::size_t>(state[head]) : std::size_t{0};
+  if (state.size() < head + 1 || state.size() != head + 1 + 2 * n * columns)
     throw InputError("checkpoint: its rigid-body state does not match the scene's bodies");
   const double* s = state.data();
   for (std::size_t b = 0; b < bodies_.size(); ++b) {
@@ -268,7 +319,15 @@ void BodyCoupling<D>::unpack(const std::vector<double>& state) {
     angle_[b].resume(s[0], s[1]);
     s += 2;
   }
-  omega_ = *s;
+  omega_ = *s++;
+  ++s;  // the number of secants
+  secant_r_.assign(columns, std::vector<double>(n));
+  secant_g_.assign(columns, std::vector<double>(n));
+  for (std::size_t c = 0; c < columns; ++c) {
+    std::copy(s, s + n, secant_r_[c].begin());
+    std::copy(s + n, s + 2 * n, secant_g_[c].begin());
+    s += 2 * n;
+  }
   trial_ = bodies_;
 }
 

@@ -388,7 +388,11 @@ struct Simulation<D>::Impl {
         source[i] = rho0 / dt * divu[i] +
                     alpha * rho0 * (no_tension ? std::min(0.0, deviation) : deviation) / (dt * dt);
       }
-      {
+      if (iteration > 0) {
+        detail::PhaseTimer timer(times.ppe_assembly, detail::step_events().ppe_rows);
+        ppe_right_hand_side(sys.rhs, n, k, lap_volume, kinds, std::span<const std::int64_t>(row),
+                            std::span<const double>(source), walls);
+      } else {
         detail::PhaseTimer timer(times.ppe_assembly, detail::step_events().ppe_rows);
         assemble_ppe<D>(sys, nl, xsp, k, lap_volume, kinds, std::span<const std::int64_t>(row),
                         std::span<const double>(source), walls);

@@ -18,13 +18,18 @@
 
 namespace sisph {
 
+/// The factor of wall w's row: V / h^2 times the extrapolation's own scale.
+template <class K>
+double wall_row_scale(const K& k, double volume, const WallRows& walls, std::size_t w) {
+  return volume / (k.h * k.h) * walls.scale[w];
+}
+
 template <int D, class K>
 void assemble_ppe(LinearSystem& sys, const NeighbourList& nl, std::span<const Vec<D>> x, const K& k,
                   double volume, std::span<const Kind> kind, std::span<const std::int64_t> row,
                   std::span<const double> fluid_source, const WallRows& walls) {
   sys.clear();
   const double eta2 = 0.01 * k.h * k.h;
-  const double wall_scale = volume / (k.h * k.h);
   const double support = k.support();
   bool has_wall_rows = false;
   for (std::size_t i = 0; i < nl.n_rows(); ++i) {
@@ -46,7 +51,7 @@ void assemble_ppe(LinearSystem& sys, const NeighbourList& nl, std::span<const Ve
       sys.end_row(-fluid_source[i]);
     } else {
       has_wall_rows = true;
-      const double c = wall_scale * walls.scale[i];
+      const double c = wall_row_scale(k, volume, walls, i);
       sys.add(row[i], c);
       for (auto e = walls.offsets[i]; e < walls.offsets[i + 1]; ++e) {
         const auto j = walls.fluid[e];
@@ -58,6 +63,20 @@ void assemble_ppe(LinearSystem& sys, const NeighbourList& nl, std::span<const Ve
   // Wall rows make the matrix nonsymmetric; a fluid-only system is symmetric (c_ij = c_ji). This is
   // the local view: the caller reduces it over the ranks.
   sys.symmetric = !has_wall_rows;
+}
+
+/// The right-hand side alone of the rows assemble_ppe builds, in its order (the first n particles):
+/// a coupling iteration changes the source and the wall rows' motion terms, not the operator.
+template <class K>
+void ppe_right_hand_side(std::vector<double>& rhs, std::size_t n, const K& k, double volume,
+                         std::span<const Kind> kind, std::span<const std::int64_t> row,
+                         std::span<const double> fluid_source, const WallRows& walls) {
+  rhs.clear();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (row[i] < 0) continue;
+    rhs.push_back(kind[i] == Kind::Fluid ? -fluid_source[i]
+                                         : wall_row_scale(k, volume, walls, i) * walls.rhs[i]);
+  }
 }
 
 }  // namespace sisph

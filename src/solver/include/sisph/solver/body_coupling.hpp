@@ -93,8 +93,14 @@ class BodyCoupling {
   std::vector<double> load_;   ///< Q: the total load guess of each body (force, torque)
   std::vector<double> hydro_;  ///< the last hydrodynamic load of each body
   std::vector<double> scale_;  ///< per component: 1/m, 1/sqrt(I m)
-  double omega_ = 0.5;         ///< Aitken relaxation factor
+  double omega_ = 0.5;         ///< Aitken relaxation factor (the first update, no secants yet)
   std::vector<double> last_residual_;
+  /// The quasi-Newton update (Anderson mixing, IQN-ILS): the scaled load y = Q / scale, the map
+  /// g = y + R, and their differences between consecutive iterates as secant columns, newest
+  /// last, kept over steps (up to 2 per unknown): the fluid's response to the load changes little
+  /// from one step to the next.
+  std::vector<double> last_g_;
+  std::vector<std::vector<double>> secant_r_, secant_g_;
   int iteration_ = 0;
   int last_iterations_ = 0, max_iterations_seen_ = 0;
   long unconverged_steps_ = 0;
