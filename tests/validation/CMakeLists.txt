@@ -70,6 +70,10 @@ sisph_test(NAME test_body_flow SOURCES test_body_flow.cpp LIBS sisph::config sis
 # gain nothing from a second).
 add_test(NAME test_body_surge COMMAND $<TARGET_FILE:test_body_flow> --gtest_filter=*Surge*)
 set_tests_properties(test_body_surge PROPERTIES LABELS validation TIMEOUT 900)
+# A light box (0.1 rho_w) released under the surface rises by buoyancy to its floating height
+# and breaches (to 0.3 s, 1 rank).
+sisph_test(NAME test_light_box SOURCES test_light_box.cpp LIBS sisph::config sisph::solver
+           LABELS validation TIMEOUT 900)
 
 # Run times (s, on the 2-core machine) as ctest's COST: on a clean clone, without timings of its
 # own yet, ctest starts the longest tests first and the two cores stay busy to the end.
@@ -78,7 +82,7 @@ foreach(entry test_hydrostatic_layer_3d:120 test_bodies_np2:60 test_hydrostatic:
         test_channel_flows:50 test_bodies_3d_np2:60 test_hydrostatic_3d_np2:40
         test_wall_penetration_np4:37 test_wall_penetration_np1:30
         test_body_ranks_np4:27 test_dambreak:25 test_submerged_box:16 test_submerged_cylinder:15
-        test_body_flow_np2:14 test_body_surge:30 test_hydrostatic_shifting:12)
+        test_body_flow_np2:14 test_body_surge:30 test_hydrostatic_shifting:12 test_light_box:375)
   string(REPLACE ":" ";" pair ${entry})
   list(GET pair 0 name)
   list(GET pair 1 cost)

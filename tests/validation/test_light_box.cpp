@@ -1,0 +1,81 @@
+// A light box (density 0.1 rho_w) released fully submerged rises by buoyancy and breaches the
+// surface without the coupling blowing up (inputs/light_box_2d.yaml, d0 = 5 mm: its floating draft
+// is two spacings; docs/validation.md, "Light box rising"):
+// to 0.3 s it rises by more than 0.08 m, to within 1 cm of its floating height, tilted by less
+// than 5 degrees; every step's coupling converges, the fastest fluid stays below 6 m/s, no fluid
+// enters a wall or the box or leaves the domain. That it then floats is not asserted: from
+// about 0.4 s the free surface around it breaks up into spray (docs/rigid-bodies.md).
+// The floating height is the level the water falls to once the box is out (the fluid's area plus
+// the box's submerged part over the tank's width) plus h/2 minus the draft (rho_b / rho_w) h.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "sisph/config/scene_loader.hpp"
+#include "sisph/core/mpi.hpp"
+#include "sisph/solver/simulation.hpp"
+
+using namespace sisph;
+
+namespace {
+
+struct LightBoxRun {
+  double release = 0.0, floating = 0.0, highest = 0.0, final_height = 0.0;
+  double worst_tilt = 0.0, fastest = 0.0;
+  int most_iterations = 0;
+};
+
+LightBoxRun run_light_box(double t_end) {
+  const Scene s = load_scene(std::string(SISPH_SOURCE_DIR) + "/inputs/light_box_2d.yaml",
+                             {"time.end=" + std::to_string(t_end)});
+  const auto& b = s.bodies[0];
+  const double d0 = s.particles.spacing;
+  const double w = b.size[0], h = b.size[1];
+  const double draft = b.density / s.fluid.density * h;
+  const double tank = s.walls[0].max[0] - s.walls[0].min[0];
+  Simulation<2> sim(MPI_COMM_WORLD, s, {{}, {}, false});
+  LightBoxRun r;
+  // The fluid's area from its particles (those generated inside the box are dropped).
+  const double fluid_area = static_cast<double>(sim.counts().fluid) * d0 * d0;
+  r.floating = (fluid_area + w * draft) / tank + 0.5 * h - draft;
+  r.release = sim.bodies().body(0).state().position[1];
+  r.highest = r.release;
+  while (sim.time() < s.time.end - 1e-9) {
+    sim.step();
+    const auto& P = sim.particles();
+    double vmax = 0.0;
+    for (std::size_t i = 0; i < P.n_owned; ++i)
+      if (P.kind[i] == Kind::Fluid) vmax = std::max(vmax, P.v[i].norm());
+    r.fastest = std::max(r.fastest, all_max(MPI_COMM_WORLD, vmax));
+    const double y = sim.bodies().body(0).state().position[1];
+    const double tilt = std::abs(sim.bodies().flume_angle(0)) * 180.0 / std::numbers::pi;
+    r.highest = std::max(r.highest, y);
+    r.worst_tilt = std::max(r.worst_tilt, tilt);
+    r.most_iterations = std::max(r.most_iterations, sim.bodies().last_iterations());
+  }
+  r.final_height = sim.bodies().body(0).state().position[1];
+  if (comm_rank(MPI_COMM_WORLD) == 0)
+    std::printf(
+        "light box to %.2f s: centre from %.4f m up to %.4f m, %.4f m at the end (floating "
+        "height %.4f m); tilt at most %.2f deg; fastest fluid %.3f m/s; at most %d coupling "
+        "iterations a step\n",
+        sim.time(), r.release, r.highest, r.final_height, r.floating, r.worst_tilt, r.fastest,
+        r.most_iterations);
+  EXPECT_EQ(sim.bodies().unconverged_steps(), 0);
+  EXPECT_EQ(sim.boundary_counts().fluid_in_walls_max, 0);
+  EXPECT_EQ(sim.boundary_counts().fluid_outside_domain_max, 0);
+  EXPECT_GT(r.most_iterations, 1) << "the light body needs the coupling's sub-iteration";
+  return r;
+}
+
+}  // namespace
+
+TEST(LightBox, RisesToItsFloatingHeightAndBreaches) {
+  const auto r = run_light_box(0.3);
+  EXPECT_GT(r.highest - r.release, 0.08) << "buoyancy lifts it";
+  EXPECT_LT(std::abs(r.final_height - r.floating), 0.01) << "it has reached the surface";
+  EXPECT_LT(r.worst_tilt, 5.0);
+  EXPECT_LT(r.fastest, 6.0);
+}
