@@ -88,14 +88,28 @@ int zoltan_num_obj(void* data, int* ierr) {
   return static_cast<int>(static_cast<Particles<D>*>(data)->n_owned);
 }
 
+/// A particle's load in the balance: 1 for fluid, `solid` for wall and body particles.
+template <int D>
+double load_of(const Particles<D>& ps, std::size_t i, double solid) {
+  return ps.kind[i] == Kind::Fluid ? 1.0 : solid;
+}
+
+template <int D>
+struct ObjList {
+  const Particles<D>* ps;
+  double solid_weight;
+};
+
 template <int D>
 void zoltan_obj_list(void* data, int num_gid, int num_lid, ZOLTAN_ID_PTR gids, ZOLTAN_ID_PTR lids,
-                     int /*wdim*/, float* /*wgts*/, int* ierr) {
-  const auto& ps = *static_cast<Particles<D>*>(data);
+                     int wdim, float* wgts, int* ierr) {
+  const auto& ol = *static_cast<ObjList<D>*>(data);
+  const auto& ps = *ol.ps;
   for (std::size_t i = 0; i < ps.n_owned; ++i) {
     // The 64-bit gid is split over kGidEntries ids; Zoltan only compares them for identity.
     std::memcpy(gids + i * static_cast<std::size_t>(num_gid), &ps.gid[i], sizeof(std::int64_t));
     lids[i * static_cast<std::size_t>(num_lid)] = static_cast<ZOLTAN_ID_TYPE>(i);
+    if (wdim == 1) wgts[i] = static_cast<float>(load_of(ps, i, ol.solid_weight));
   }
   *ierr = ZOLTAN_OK;
 }
@@ -191,7 +205,7 @@ Domain<D>::Domain(MPI_Comm comm, const DomainParams& params) : impl_(std::make_u
       {"RCB_REUSE", "1"},  // previous cuts as the initial guess: less data movement
       {"NUM_GID_ENTRIES", gid_entries},
       {"NUM_LID_ENTRIES", "1"},
-      {"OBJ_WEIGHT_DIM", "0"},  // uniform weights
+      {"OBJ_WEIGHT_DIM", "1"},  // fluid 1, walls and bodies params.solid_weight
       // Export lists name only the objects that move. (PARTS, the complete list, fails with
       // ZOLTAN_MEMERR on a rank without objects when the decomposition does not change.)
       {"RETURN_LISTS", "EXPORT"},
@@ -306,7 +320,8 @@ void Domain<D>::Impl::update_subdomains() {
 
 template <int D>
 void Domain<D>::Impl::partition(Particles<D>& ps, std::vector<int>& dest) {
-  check_zoltan(Zoltan_Set_Obj_List_Fn(zz, &zoltan_obj_list<D>, &ps), "Zoltan_Set_Obj_List_Fn");
+  ObjList<D> objects{&ps, params.solid_weight};
+  check_zoltan(Zoltan_Set_Obj_List_Fn(zz, &zoltan_obj_list<D>, &objects), "Zoltan_Set_Obj_List_Fn");
   check_zoltan(Zoltan_Set_Geom_Multi_Fn(zz, &zoltan_geom_multi<D>, &ps),
                "Zoltan_Set_Geom_Multi_Fn");
   check_zoltan(Zoltan_Set_Num_Obj_Fn(zz, &zoltan_num_obj<D>, &ps), "Zoltan_Set_Num_Obj_Fn");
@@ -483,14 +498,17 @@ void Domain<D>::migrate(Particles<D>& particles) {
   bool repartition = !m.partitioned;
   if (m.partitioned) {
     for (std::size_t i = 0; i < n; ++i) dest[i] = m.owner_of(particles.x[i]);
-    // Judge the balance the current cuts would give after this migration, so that a drifted load
-    // is corrected now rather than one step late.
-    std::vector<std::int64_t> counts(static_cast<std::size_t>(m.size), 0);
-    for (int r : dest) ++counts[static_cast<std::size_t>(r)];
-    MPI_Allreduce(MPI_IN_PLACE, counts.data(), m.size, MPI_INT64_T, MPI_SUM, m.comm);
-    const auto max_count = *std::max_element(counts.begin(), counts.end());
-    const double mean = static_cast<double>(total) / m.size;
-    repartition = total > 0 && static_cast<double>(max_count) > m.params.imbalance_tolerance * mean;
+    // Judge the balance (of the weighted load) the current cuts would give after this migration,
+    // so that a drifted load is corrected now rather than one step late.
+    std::vector<double> load(static_cast<std::size_t>(m.size), 0.0);
+    for (std::size_t i = 0; i < n; ++i)
+      load[static_cast<std::size_t>(dest[i])] += load_of(particles, i, m.params.solid_weight);
+    MPI_Allreduce(MPI_IN_PLACE, load.data(), m.size, MPI_DOUBLE, MPI_SUM, m.comm);
+    const double max_load = *std::max_element(load.begin(), load.end());
+    double sum = 0.0;
+    for (double l : load) sum += l;
+    const double mean = sum / m.size;
+    repartition = total > 0 && max_load > m.params.imbalance_tolerance * mean;
   }
   // With no particles anywhere there is nothing to cut; the first migrate() that sees particles
   // partitions. The decision is collective: every input to it was reduced over the ranks.

@@ -10,6 +10,7 @@
 #include "../support/particle_state.hpp"
 #include "sisph/config/scene_loader.hpp"
 #include "sisph/core/mpi.hpp"
+#include "sisph/domain/domain_params.hpp"
 #include "sisph/solver/simulation.hpp"
 
 using namespace sisph;
@@ -39,11 +40,17 @@ TEST(RankInvariance, TenStepsAgreeWithOneRank) {
     par.step();
     ASSERT_EQ(par.counts().fluid, n_fluid);
     const auto& p = par.particles();
-    const double owned = static_cast<double>(p.n_owned);
-    const double mean = static_cast<double>(par.counts().total()) / size;
+    // The partition balances the load, a fluid particle 1 and a wall particle solid_weight.
+    const double solid = DomainParams{}.solid_weight;
+    double owned = 0.0;
+    for (std::size_t i = 0; i < p.n_owned; ++i) owned += p.kind[i] == Kind::Fluid ? 1.0 : solid;
+    const double mean = all_sum(MPI_COMM_WORLD, owned) / size;
     EXPECT_LT(std::abs(owned - mean), 0.2 * mean) << "rank " << rank << " step " << s;
     if (size > 1) {
-      EXPECT_LT(p.n_ghost(), p.n_owned) << "rank " << rank;
+      // The halo holds the neighbourhood of the sub-domain, not the domain: at 4 ranks on this
+      // small case (d0 = 4 cm, a halo 3 supports wide) a fluid-rich rank has as many ghosts as
+      // particles (465 each, measured).
+      EXPECT_LT(p.n_ghost(), 2 * p.n_owned) << "rank " << rank;
     }
   }
   const State got = gather(MPI_COMM_WORLD, par.particles());

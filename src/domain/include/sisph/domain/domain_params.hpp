@@ -11,6 +11,10 @@ struct DomainParams {
   /// Re-partition when max(owned)/mean(owned) exceeds this; otherwise particles go to the rank
   /// whose sub-domain (the current cuts) contains them.
   double imbalance_tolerance = 1.1;
+  /// The load of a wall or body particle relative to a fluid particle's, in the partition's
+  /// balance: their neighbour rows hold only fluid, so a dry wall costs little (measured on the
+  /// 3D dam break, docs/performance.md).
+  double solid_weight = 0.2;
 };
 
 }  // namespace sisph
