@@ -293,9 +293,12 @@ template <int D>
 void BodyCoupling<D>::unpack(const std::vector<double>& state) {
   constexpr std::size_t per = D + (D == 2 ? 1 : 4) + D + nt + nq + 2;
   const std::size_t head = per * bodies_.size() + 1, n = load_.size();
-  const std::size_t columns =
-      state.size() > head ? static_cast<std::size_t>(state[head]) : std::size_t{0};
-  if (state.size() < head + 1 || state.size() != head + 1 + 2 * n * columns)
+  // The secant count: a whole number of at most 2 per unknown (as converged_or_update keeps).
+  const double count = state.size() > head ? state[head] : -1.0;
+  if (!(count >= 0.0 && count <= 2.0 * static_cast<double>(n) && count == std::floor(count)))
+    throw InputError("checkpoint: its rigid-body state does not match the scene's bodies");
+  const auto columns = static_cast<std::size_t>(count);
+  if (state.size() != head + 1 + 2 * n * columns)
     throw InputError("checkpoint: its rigid-body state does not match the scene's bodies");
   const double* s = state.data();
   for (std::size_t b = 0; b < bodies_.size(); ++b) {

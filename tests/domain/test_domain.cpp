@@ -324,6 +324,34 @@ TYPED_TEST(DomainTest, ImbalanceTriggersRepartition) {
   EXPECT_EQ(domain.repartition_count(), size > 1 ? 2 : 1);
 }
 
+// The partition balances the weighted load (fluid 1, walls and bodies solid_weight), not the
+// count: fluid in one half of the box, as many walls in the other, and the fluid half is cut
+// among more ranks.
+TYPED_TEST(DomainTest, PartitionBalancesTheWeightedLoad) {
+  constexpr int D = TypeParam::value;
+  const DomainParams params = make_params({false, false, false});
+  Domain<D> domain(MPI_COMM_WORLD, params);
+  const Box<D>& box = domain.box();
+  const std::int64_t n = 4000;
+  Particles<D> ps = make_particles<D>(MPI_COMM_WORLD, n,
+                                      [&](std::int64_t g) { return random_in_box<D>(g, box, 3); });
+  for (std::size_t i = 0; i < ps.n_owned; ++i)
+    ps.kind[i] = ps.x[i][0] < 0.0 ? Kind::Fluid : Kind::Wall;
+  domain.migrate(ps);
+  double load = 0.0;
+  for (std::size_t i = 0; i < ps.n_owned; ++i)
+    load += ps.kind[i] == Kind::Fluid ? 1.0 : params.solid_weight;
+  const int size = comm_size(MPI_COMM_WORLD);
+  const double mean = all_sum(MPI_COMM_WORLD, load) / size;
+  EXPECT_LE(std::abs(load - mean), 0.15 * mean);
+  const auto count = static_cast<double>(ps.n_owned);
+  const double most = all_max(MPI_COMM_WORLD, count), least = all_min(MPI_COMM_WORLD, count);
+  if (size > 1) {
+    EXPECT_GT(most, 2.0 * least) << "the counts are not what is balanced";
+  }
+  EXPECT_EQ(all_sum(MPI_COMM_WORLD, static_cast<std::int64_t>(ps.n_owned)), n);
+}
+
 TYPED_TEST(DomainTest, BalanceAndGhostVolumeOnLattice) {
   constexpr int D = TypeParam::value;
   DomainParams params;
