@@ -8,8 +8,9 @@
 /// the fluid it displaces would be unstable under a force-then-move scheme. The coupling iterates
 /// on each free body's total load Q = (F, tau) instead: the body is advanced on trial by Q, the
 /// PPE is solved again (same operator, new right-hand side) with the trial body velocity and
-/// acceleration, and Q is updated from the new hydrodynamic load with Aitken's dynamic relaxation
-/// until the two agree (the residual, in accelerations, below the tolerance).
+/// acceleration, and Q is updated from the new hydrodynamic load by a quasi-Newton step (Anderson
+/// mixing on secants kept over steps; Aitken's dynamic relaxation before the first secant) until
+/// the two agree (the residual, in accelerations, below the tolerance).
 #include <mpi.h>
 
 #include <span>
