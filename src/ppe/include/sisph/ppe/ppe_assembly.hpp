@@ -24,6 +24,15 @@ double wall_row_scale(const K& k, double volume, const WallRows& walls, std::siz
   return volume / (k.h * k.h) * walls.scale[w];
 }
 
+/// The right-hand side of particle i's row: -b_i for fluid, the scaled extrapolation term for a
+/// wall (one formula for assemble_ppe and ppe_right_hand_side).
+template <class K>
+double ppe_row_rhs(const K& k, double volume, Kind kind, std::size_t i,
+                   std::span<const double> fluid_source, const WallRows& walls) {
+  return kind == Kind::Fluid ? -fluid_source[i]
+                             : wall_row_scale(k, volume, walls, i) * walls.rhs[i];
+}
+
 template <int D, class K>
 void assemble_ppe(LinearSystem& sys, const NeighbourList& nl, std::span<const Vec<D>> x, const K& k,
                   double volume, std::span<const Kind> kind, std::span<const std::int64_t> row,
@@ -48,7 +57,7 @@ void assemble_ppe(LinearSystem& sys, const NeighbourList& nl, std::span<const Ve
         if (row[j] >= 0) sys.add(row[j], -c);
       }
       sys.vals[diag_pos] = diag;
-      sys.end_row(-fluid_source[i]);
+      sys.end_row(ppe_row_rhs(k, volume, kind[i], i, fluid_source, walls));
     } else {
       has_wall_rows = true;
       const double c = wall_row_scale(k, volume, walls, i);
@@ -57,7 +66,7 @@ void assemble_ppe(LinearSystem& sys, const NeighbourList& nl, std::span<const Ve
         const auto j = walls.fluid[e];
         if (row[j] >= 0) sys.add(row[j], -c * walls.weight[e]);
       }
-      sys.end_row(c * walls.rhs[i], false);
+      sys.end_row(ppe_row_rhs(k, volume, kind[i], i, fluid_source, walls), false);
     }
   }
   // Wall rows make the matrix nonsymmetric; a fluid-only system is symmetric (c_ij = c_ji). This is
@@ -74,8 +83,7 @@ void ppe_right_hand_side(std::vector<double>& rhs, std::size_t n, const K& k, do
   rhs.clear();
   for (std::size_t i = 0; i < n; ++i) {
     if (row[i] < 0) continue;
-    rhs.push_back(kind[i] == Kind::Fluid ? -fluid_source[i]
-                                         : wall_row_scale(k, volume, walls, i) * walls.rhs[i]);
+    rhs.push_back(ppe_row_rhs(k, volume, kind[i], i, fluid_source, walls));
   }
 }
 
