@@ -88,16 +88,9 @@ int zoltan_num_obj(void* data, int* ierr) {
   return static_cast<int>(static_cast<Particles<D>*>(data)->n_owned);
 }
 
-/// A particle's load in the balance: 1 for fluid, `solid` for wall and body particles.
-template <int D>
-double load_of(const Particles<D>& ps, std::size_t i, double solid) {
-  return ps.kind[i] == Kind::Fluid ? 1.0 : solid;
-}
-
 template <int D>
 struct ObjList {
   const Particles<D>* ps;
-  double solid_weight;
 };
 
 template <int D>
@@ -109,7 +102,7 @@ void zoltan_obj_list(void* data, int num_gid, int num_lid, ZOLTAN_ID_PTR gids, Z
     // The 64-bit gid is split over kGidEntries ids; Zoltan only compares them for identity.
     std::memcpy(gids + i * static_cast<std::size_t>(num_gid), &ps.gid[i], sizeof(std::int64_t));
     lids[i * static_cast<std::size_t>(num_lid)] = static_cast<ZOLTAN_ID_TYPE>(i);
-    if (wdim == 1) wgts[i] = static_cast<float>(load_of(ps, i, ol.solid_weight));
+    if (wdim == 1) wgts[i] = ps.load[i];
   }
   *ierr = ZOLTAN_OK;
 }
@@ -205,7 +198,7 @@ Domain<D>::Domain(MPI_Comm comm, const DomainParams& params) : impl_(std::make_u
       {"RCB_REUSE", "1"},  // previous cuts as the initial guess: less data movement
       {"NUM_GID_ENTRIES", gid_entries},
       {"NUM_LID_ENTRIES", "1"},
-      {"OBJ_WEIGHT_DIM", "1"},  // fluid 1, walls and bodies params.solid_weight
+      {"OBJ_WEIGHT_DIM", "1"},  // each particle's `load`
       // Export lists name only the objects that move. (PARTS, the complete list, fails with
       // ZOLTAN_MEMERR on a rank without objects when the decomposition does not change.)
       {"RETURN_LISTS", "EXPORT"},
@@ -320,7 +313,7 @@ void Domain<D>::Impl::update_subdomains() {
 
 template <int D>
 void Domain<D>::Impl::partition(Particles<D>& ps, std::vector<int>& dest) {
-  ObjList<D> objects{&ps, params.solid_weight};
+  ObjList<D> objects{&ps};
   check_zoltan(Zoltan_Set_Obj_List_Fn(zz, &zoltan_obj_list<D>, &objects), "Zoltan_Set_Obj_List_Fn");
   check_zoltan(Zoltan_Set_Geom_Multi_Fn(zz, &zoltan_geom_multi<D>, &ps),
                "Zoltan_Set_Geom_Multi_Fn");
@@ -502,7 +495,7 @@ void Domain<D>::migrate(Particles<D>& particles) {
     // so that a drifted load is corrected now rather than one step late.
     std::vector<double> load(static_cast<std::size_t>(m.size), 0.0);
     for (std::size_t i = 0; i < n; ++i)
-      load[static_cast<std::size_t>(dest[i])] += load_of(particles, i, m.params.solid_weight);
+      load[static_cast<std::size_t>(dest[i])] += particles.load[i];
     MPI_Allreduce(MPI_IN_PLACE, load.data(), m.size, MPI_DOUBLE, MPI_SUM, m.comm);
     const double max_load = *std::max_element(load.begin(), load.end());
     double sum = 0.0;

@@ -20,7 +20,7 @@ namespace sisph {
 namespace {
 
 constexpr const char* kFormat = "sisph-checkpoint";
-constexpr int kVersion = 1;
+constexpr int kVersion = 2;
 
 using Id = io_detail::Handle;
 

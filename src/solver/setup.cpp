@@ -203,6 +203,10 @@ Particles<D> generate_particles(MPI_Comm comm, const Scene& scene) {
     base += n;
   }
   out.n_owned = out.size();
+  // The first partition's balance, before a neighbour list measures the work (the solver does
+  // from the first step on): a wall or body particle weighs a fifth of a fluid particle.
+  for (std::size_t i = 0; i < out.size(); ++i)
+    out.load[i] = out.kind[i] == Kind::Fluid ? 1.0f : 0.2f;
   return out;
 }
 

@@ -49,6 +49,7 @@ struct Simulation<D>::Impl {
   double grad_volume;  ///< V times the lattice normalisation of gradient and divergence
   double repulsion_strength;  ///< D of the wall repulsion [m^2/s^2]
   double marker_reach;        ///< wall particles deeper than this have no marker
+  double full_row;            ///< neighbours of a particle with full support on the lattice
   Vec<D> halo_widths;         ///< the halo's width along each axis, fixed for the run
   WallSet<D> walls0;          ///< wall geometry at t = 0 (indexed by particle tag)
   BodyCoupling<D> coupling;   ///< the rigid bodies (the same on every rank)
@@ -108,6 +109,11 @@ struct Simulation<D>::Impl {
       height = std::max(height, fb.max[D - 1] - fb.min[D - 1]);
     repulsion_strength = 2.0 * gravity.norm() * height;
     marker_reach = support;
+    full_row = with_kernel<D>(kernel, [&](const auto& k) {
+      double c = 0.0;
+      for_each_lattice_pair<D>(k, d0, [&](const auto&) { c += 1.0; });
+      return c;
+    });
     walls0 = wall_set<D>(scene);
     halo_widths = halo_width();
     if (checkpoint.empty())
@@ -166,6 +172,29 @@ struct Simulation<D>::Impl {
                                   std::span<const std::int32_t>(P.tag), P.n_owned, walls_at(t), k,
                                   volume, marker_reach, scene.boundary.interpolation);
     });
+  }
+
+  /// Each owned particle's share of the step's work, for the next partition (Particles::load), in
+  /// units of an interior fluid particle's: a fixed part per particle (migration, sort, halo,
+  /// per-particle loops), half of the rest its pair loops and half its row of the PPE (the solve
+  /// and the AMG set-up were about half of a 3D step). Pair loops: a fluid particle's neighbour
+  /// row; a wall or body particle's fluid row (its pressure row) and its marker's stencil, each
+  /// visited by fewer loops. A wall unknown's PPE row weighs a full fluid row: with the fluid
+  /// balanced, hypre's share of the step stayed larger on the rank with more wall rows
+  /// (docs/performance.md). `row` is the step's PPE row of each particle (-1: none).
+  void measure_loads(std::span<const std::int64_t> row) {
+    constexpr double fixed = 0.02, ppe_share = 0.5, wall_pairs = 0.2, stencil_pairs = 0.4;
+    for (std::size_t i = 0; i < P.n_owned; ++i) {
+      const bool fluid = P.kind[i] == Kind::Fluid;
+      const auto pairs = static_cast<double>(nl.row(i).size());
+      const double loops =
+          fluid
+              ? pairs
+              : wall_pairs * pairs + stencil_pairs * (markers.offsets[i + 1] - markers.offsets[i]);
+      const double ppe = row[i] < 0 ? 0.0 : fluid ? pairs : full_row;
+      P.load[i] =
+          static_cast<float>(fixed + ((1.0 - ppe_share) * loops + ppe_share * ppe) / full_row);
+    }
   }
 
   /// Wall geometry at time tt (each wall displaced by its motion).
@@ -435,6 +464,8 @@ struct Simulation<D>::Impl {
         walls = extrapolated_pressure_rows<D>(nl, xsp, k, kinds, next, gravity, rho0, no_tension);
       }
     }
+
+    measure_loads(std::span<const std::int64_t>(row));
 
     // Corrector: u = u* - dt / rho0 grad p; x = x_n + dt u.
     detail::PhaseTimer timer(times.corrector, detail::step_events().corrector);

@@ -324,9 +324,9 @@ TYPED_TEST(DomainTest, ImbalanceTriggersRepartition) {
   EXPECT_EQ(domain.repartition_count(), size > 1 ? 2 : 1);
 }
 
-// The partition balances the weighted load (fluid 1, walls and bodies solid_weight), not the
-// count: fluid in one half of the box, as many walls in the other, and the fluid half is cut
-// among more ranks.
+// The partition balances the particles' loads (Particles::load), not the count: particles of load
+// 1 in one half of the box, as many of load 0.2 in the other, and the heavy half is cut among
+// more ranks; the re-partition test weighs the same loads.
 TYPED_TEST(DomainTest, PartitionBalancesTheWeightedLoad) {
   constexpr int D = TypeParam::value;
   const DomainParams params = make_params({false, false, false});
@@ -335,21 +335,27 @@ TYPED_TEST(DomainTest, PartitionBalancesTheWeightedLoad) {
   const std::int64_t n = 4000;
   Particles<D> ps = make_particles<D>(MPI_COMM_WORLD, n,
                                       [&](std::int64_t g) { return random_in_box<D>(g, box, 3); });
-  for (std::size_t i = 0; i < ps.n_owned; ++i)
-    ps.kind[i] = ps.x[i][0] < 0.0 ? Kind::Fluid : Kind::Wall;
-  domain.migrate(ps);
-  double load = 0.0;
-  for (std::size_t i = 0; i < ps.n_owned; ++i)
-    load += ps.kind[i] == Kind::Fluid ? 1.0 : params.solid_weight;
+  for (std::size_t i = 0; i < ps.n_owned; ++i) ps.load[i] = ps.x[i][0] < 0.0 ? 1.0f : 0.2f;
   const int size = comm_size(MPI_COMM_WORLD);
-  const double mean = all_sum(MPI_COMM_WORLD, load) / size;
-  EXPECT_LE(std::abs(load - mean), 0.15 * mean);
-  const auto count = static_cast<double>(ps.n_owned);
-  const double most = all_max(MPI_COMM_WORLD, count), least = all_min(MPI_COMM_WORLD, count);
-  if (size > 1) {
-    EXPECT_GT(most, 2.0 * least) << "the counts are not what is balanced";
-  }
-  EXPECT_EQ(all_sum(MPI_COMM_WORLD, static_cast<std::int64_t>(ps.n_owned)), n);
+  auto check_balance = [&] {
+    double load = 0.0;
+    for (std::size_t i = 0; i < ps.n_owned; ++i) load += ps.load[i];
+    const double mean = all_sum(MPI_COMM_WORLD, load) / size;
+    EXPECT_LE(std::abs(load - mean), 0.15 * mean);
+    const auto count = static_cast<double>(ps.n_owned);
+    const double most = all_max(MPI_COMM_WORLD, count), least = all_min(MPI_COMM_WORLD, count);
+    if (size > 1) {
+      EXPECT_GT(most, 2.0 * least) << "the counts are not what is balanced";
+    }
+    EXPECT_EQ(all_sum(MPI_COMM_WORLD, static_cast<std::int64_t>(ps.n_owned)), n);
+  };
+  domain.migrate(ps);
+  check_balance();
+  // The loads change (the work moved to the other half): the next migrate() re-partitions.
+  for (std::size_t i = 0; i < ps.n_owned; ++i) ps.load[i] = ps.x[i][0] < 0.0 ? 0.2f : 1.0f;
+  domain.migrate(ps);
+  EXPECT_EQ(domain.repartition_count(), size > 1 ? 2 : 1);
+  check_balance();
 }
 
 TYPED_TEST(DomainTest, BalanceAndGhostVolumeOnLattice) {

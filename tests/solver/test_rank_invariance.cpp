@@ -10,7 +10,6 @@
 #include "../support/particle_state.hpp"
 #include "sisph/config/scene_loader.hpp"
 #include "sisph/core/mpi.hpp"
-#include "sisph/domain/domain_params.hpp"
 #include "sisph/solver/simulation.hpp"
 
 using namespace sisph;
@@ -40,12 +39,14 @@ TEST(RankInvariance, TenStepsAgreeWithOneRank) {
     par.step();
     ASSERT_EQ(par.counts().fluid, n_fluid);
     const auto& p = par.particles();
-    // The partition balances the load, a fluid particle 1 and a wall particle solid_weight.
-    const double solid = DomainParams{}.solid_weight;
+    // The partition balances the loads the previous step measured (Particles::load), which
+    // differ little from this step's; the first step's partition had only the initial guess.
     double owned = 0.0;
-    for (std::size_t i = 0; i < p.n_owned; ++i) owned += p.kind[i] == Kind::Fluid ? 1.0 : solid;
+    for (std::size_t i = 0; i < p.n_owned; ++i) owned += p.load[i];
     const double mean = all_sum(MPI_COMM_WORLD, owned) / size;
-    EXPECT_LT(std::abs(owned - mean), 0.2 * mean) << "rank " << rank << " step " << s;
+    if (s > 0) {
+      EXPECT_LT(std::abs(owned - mean), 0.2 * mean) << "rank " << rank << " step " << s;
+    }
     if (size > 1) {
       // The halo holds the neighbourhood of the sub-domain, not the domain: at 4 ranks on this
       // small case (d0 = 4 cm, a halo 3 supports wide) a fluid-rich rank has as many ghosts as
@@ -105,4 +106,34 @@ TEST(RankInvariance, FullRunFrontAndPressure) {
     EXPECT_LE(max_front, d0);
     EXPECT_LE(rms, 0.03 * rho_g_h);
   }
+}
+
+// Each particle's load (what the partition balances) measures its work in the step: an interior
+// fluid particle, with a full neighbour row and a PPE row, weighs 1 plus the fixed part per
+// particle (0.02); a wall particle far from the water (no fluid neighbour, an empty marker
+// stencil, no PPE row) only the fixed part; a wall particle touching the water in between.
+TEST(RankInvariance, LoadsMeasureEachParticlesWork) {
+  const Scene scene = scene_for_test(0.01);
+  Simulation<2> sim(MPI_COMM_WORLD, scene, {{}, {}, false});
+  sim.step();
+  const auto& p = sim.particles();
+  int interior = 0, dry = 0, wet = 0;
+  for (std::size_t i = 0; i < p.n_owned; ++i) {
+    const double x = p.x[i][0], y = p.x[i][1];
+    if (p.kind[i] == Kind::Fluid && x > 0.2 && x < 0.8 && y > 0.2 && y < 1.8) {
+      EXPECT_NEAR(p.load[i], 1.02, 1e-6) << "fluid particle " << p.gid[i];
+      ++interior;
+    } else if (p.kind[i] == Kind::Wall && y > 2.4) {
+      EXPECT_NEAR(p.load[i], 0.02, 1e-7) << "wall particle " << p.gid[i];
+      ++dry;
+    } else if (p.kind[i] == Kind::Wall && x < 0.0 && x > -0.04 && y > 0.2 && y < 1.8) {
+      // The first layer behind the upstream wall, beside the column.
+      EXPECT_GT(p.load[i], 0.2) << "wall particle " << p.gid[i];
+      EXPECT_LT(p.load[i], 1.02) << "wall particle " << p.gid[i];
+      ++wet;
+    }
+  }
+  EXPECT_GT(all_sum(MPI_COMM_WORLD, static_cast<std::int64_t>(interior)), 100);
+  EXPECT_GT(all_sum(MPI_COMM_WORLD, static_cast<std::int64_t>(dry)), 100);
+  EXPECT_GT(all_sum(MPI_COMM_WORLD, static_cast<std::int64_t>(wet)), 10);
 }

@@ -22,6 +22,10 @@ struct Particles {
   /// Body particles: position in the body frame (centre of mass at the origin), so that the body's
   /// pose places them (x = X + R xb); zero for the others.
   std::vector<Vec<D>> xb;
+  /// The particle's share of a step's work, in units of an interior fluid particle's: what the
+  /// partition balances. Set by its creator and, each step, from the particle's neighbour rows
+  /// (the solver); a field of the state because the next step's partition depends on it.
+  std::vector<float> load;
 
   std::size_t n_owned = 0;  ///< entries [0, n_owned) are owned by this rank, the rest are ghosts
 
@@ -39,6 +43,7 @@ struct Particles {
     f(kind);
     f(tag);
     f(xb);
+    f(load);
   }
 
   void resize(std::size_t n) {
@@ -49,7 +54,7 @@ struct Particles {
   void drop_ghosts() { resize(n_owned); }
 
   void push_back(const Vec<D>& xi, const Vec<D>& vi, double pi, std::int64_t g, Kind k,
-                 std::int32_t t, const Vec<D>& body_frame = Vec<D>::Zero()) {
+                 std::int32_t t, const Vec<D>& body_frame = Vec<D>::Zero(), float work = 1.0f) {
     x.push_back(xi);
     v.push_back(vi);
     p.push_back(pi);
@@ -57,6 +62,7 @@ struct Particles {
     kind.push_back(k);
     tag.push_back(t);
     xb.push_back(body_frame);
+    load.push_back(work);
   }
 };
 
