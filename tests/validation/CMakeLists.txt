@@ -34,11 +34,11 @@ sisph_test(NAME test_wall_penetration SOURCES test_wall_penetration.cpp
            LIBS sisph::config sisph::solver RANKS 1 4 LABELS validation TIMEOUT 1200)
 sisph_test(NAME test_dambreak_gate SOURCES test_dambreak_gate.cpp
            LIBS sisph::config sisph::solver LABELS validation TIMEOUT 1200)
-# Stability at the extremes (alpha, CFL, zero viscosity, a 5 m/s impact): bounded speed and
-# pressure, small resolutions.
+# Stability at the extremes (alpha, CFL, zero viscosity, a 5 m/s impact): bounded speed, pressure
+# and energy, small resolutions.
 sisph_test(NAME test_extremes SOURCES test_extremes.cpp LIBS sisph::config sisph::solver
            LABELS validation TIMEOUT 600 ARGS --gtest_filter=-*KnownInstability*)
-# The cases that fail today (alpha 1, CFL 0.5, the 5 m/s impact): docs/reliability.md.
+# The cases that fail today (alpha 1, CFL 0.05 and 0.1): docs/reliability.md.
 add_test(NAME test_extremes_known_instabilities
          COMMAND $<TARGET_FILE:test_extremes> --gtest_filter=*KnownInstability*)
 set_tests_properties(test_extremes_known_instabilities PROPERTIES LABELS long TIMEOUT 600)

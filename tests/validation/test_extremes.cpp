@@ -1,27 +1,30 @@
 // The method at its limits, each run small (seconds on one core) and checked for bounded velocity
-// and pressure of every fluid particle at every step. The bounds are a few times what the flow can
-// reach physically, so they catch an instability (which grows without bound within a few steps)
-// rather than measure accuracy:
+// and pressure of every fluid particle at every step, and for the fluid's mechanical energy
+// (kinetic plus potential), which a dissipative flow never gains and an instability feeds. The
+// bounds are a few times what the flow can reach physically, so they catch an instability (which
+// grows without bound within a few steps) rather than measure accuracy:
 // - still water (hydrostatic tank, H = 0.4 m, d0 = 2 cm, 1 s = 5 sqrt(H/g)) at alpha 0, 0.01, 0.1
 //   and 1: speed < 0.1 sqrt(g H) (the water is at rest; a wave of that speed would be a visible
 //   slosh), pressure < 1.5 rho g H (hydrostatic at the bottom is rho g H);
 // - dam break (H = 2 m, d0 = 4 cm, to 0.3 s, before the front reaches the far wall) at CFL 0.05,
 //   0.1, 0.25 and 0.5 and at zero viscosity: speed < 1.5 sqrt(2 g H) (free fall from the column's
 //   top gives sqrt(2 g H)), pressure < 3 rho g H (the column's weight at its base is rho g H);
-// - a 0.2 m x 0.2 m block hitting a wall at U = 5 m/s (d0 = 1 cm, to 0.15 s): speed < 3 U (energy:
-//   a particle jetting out of the impact at more than a few times U would be a blow-up), pressure
-//   < 50 rho U^2 (the impact pressure coefficient p / (rho U^2) of a flat impact is of order 1-10).
+// - a 0.2 m x 0.2 m block hitting a wall at U = 5 m/s (d0 = 1 cm, to 0.15 s): its own criteria
+//   (the test below);
+// - energy at most 1.02 of the start's in every case (kEnergyBound).
 // Every case prints its maxima, relative to its bounds. The still-water pressure bound holds from
 // the second step; the first projection from rest is checked on its own, against the same bound.
 // Measured with the virtual-marker walls (1 rank): alpha 0 / 0.01 / 0.1 at 0.15 / 0.016 / 0.057
 // of the speed bound, first step at 0.94 rho g H (1.89 before the wall velocity in div u* was
-// mirrored about the predicted reference, docs/method.md step 6); CFL 0.25 at 0.64 of the speed and
-// 0.55 of the pressure bound; zero viscosity likewise. Known instabilities (`long` tier, fail):
-// alpha 1 blows up within 20 steps (2900 m/s, 7.3 MPa; the domain guard stops it); CFL 0.05
-// reaches 2.2 of the pressure bound (125 kPa at the upstream corner at t = 0.17 s) and 1.37 of the
-// speed bound (a particle at the front on the floor), CFL 0.1 1.13 of the pressure bound: near-wall
-// pressure spikes that grow as 1 / dt (with the foundation's walls they were 0.98 and 0.52); CFL
-// 0.5 reaches 5.5 rho g H; the impact ejects a particle at 20 m/s = 4 U.
+// mirrored about the predicted reference, docs/method.md step 6), energy 1.002 / 1.0002 / 1.0006;
+// CFL 0.25 at 0.64 of the speed and 0.55 of the pressure bound, energy 1.010; CFL 0.5 at 0.62 and
+// 0.48, energy 1.008 (it reached 5.5 rho g H in an earlier version); zero viscosity like 0.25.
+// Known instabilities (`long` tier, fail): alpha 1 blows up within 20 steps (180 m/s, 12 MPa; the
+// domain guard stops it); CFL 0.05 reaches 2.2 of the pressure bound (131 kPa at the upstream
+// corner) and 1.37 of the speed bound (a particle at the front on the floor), CFL 0.1 1.13 of the
+// pressure bound: near-wall pressure spikes that grow as 1 / dt (with the foundation's walls they
+// were 0.98 and 0.52). Both also gain energy (1.029, 1.036), from the shifting: its step is
+// C h^2 whatever dt, so five times the steps shift five times as far.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -36,27 +39,58 @@ using namespace sisph;
 
 namespace {
 
+/// A dissipative flow never gains mechanical energy; particle shifting moves particles without
+/// changing their velocity, which changes their potential energy (the dam break at CFL 0.25 gains
+/// 1.01 with shifting, 1.0004 without), so 2 % is allowed.
+constexpr double kEnergyBound = 1.02;
+
 struct Maxima {
   double speed = 0.0, pressure = 0.0;
   double first_pressure = 0.0;  ///< the largest fluid pressure after the first step
-  std::string stop;             ///< the RunError's message, if the run stopped
+  /// The largest mechanical energy of the fluid (kinetic plus potential above the lowest fluid
+  /// particle at the start) over the run, relative to its value at the start: a dissipative flow
+  /// never exceeds 1, an instability feeds energy in.
+  double energy = 0.0;
+  /// The most fluid particles faster than run_and_track's `fast` in any step.
+  std::int64_t fast_count = 0;
+  std::int64_t fluid = 0;  ///< fluid particles
+  std::string stop;        ///< the RunError's message, if the run stopped
 };
 
 /// Runs the scene to its end time and returns the largest fluid speed and pressure over every step.
-Maxima run_and_track(const Scene& scene) {
+Maxima run_and_track(const Scene& scene, double fast = 1e300) {
   Simulation<2> sim(MPI_COMM_WORLD, scene, {{}, {}, false});
   Maxima m;
+  const Vec<2> g = to_vec<2>(scene.fluid.gravity);
+  auto energy = [&](double y0) {
+    const auto& p = sim.particles();
+    double e = 0.0;
+    for (std::size_t i = 0; i < p.n_owned; ++i)
+      if (p.kind[i] == Kind::Fluid) e += 0.5 * p.v[i].squaredNorm() - g.dot(p.x[i]) + g[1] * y0;
+    return all_sum(MPI_COMM_WORLD, e);
+  };
+  double y0 = 1e300;
+  for (std::size_t i = 0; i < sim.particles().n_owned; ++i)
+    if (sim.particles().kind[i] == Kind::Fluid) y0 = std::min(y0, sim.particles().x[i][1]);
+  y0 = all_min(MPI_COMM_WORLD, y0);
+  const double e0 = energy(y0);
   try {
     while (sim.time() < scene.time.end - 1e-9) {
       sim.step();
       const auto& p = sim.particles();
       double s = 0.0, pr = 0.0;
+      std::int64_t nfast = 0, nfluid = 0;
       for (std::size_t i = 0; i < p.n_owned; ++i) {
         if (p.kind[i] != Kind::Fluid) continue;
+        ++nfluid;
+        nfast += p.v[i].norm() > fast;
         s = std::max(s, p.v[i].norm());
         pr = std::max(pr, p.p[i]);
       }
       m.speed = std::max(m.speed, all_max(MPI_COMM_WORLD, s));
+      m.energy = std::max(m.energy, energy(y0) / e0);
+      m.fast_count = std::max(m.fast_count, all_sum(MPI_COMM_WORLD, nfast));
+      m.fluid = all_sum(MPI_COMM_WORLD, nfluid);
       // The first projection from rest (p = 0) is a startup transient, bounded on its own.
       if (sim.steps() == 1)
         m.first_pressure = all_max(MPI_COMM_WORLD, pr);
@@ -72,12 +106,14 @@ Maxima run_and_track(const Scene& scene) {
 void expect_bounded(const std::string& name, const Maxima& m, double speed_bound,
                     double pressure_bound) {
   std::printf(
-      "%-28s max speed %8.4f m/s (%.3f of bound), max pressure %10.1f Pa (%.3f of bound)%s\n",
+      "%-28s max speed %8.4f m/s (%.3f of bound), max pressure %10.1f Pa (%.3f of bound), "
+      "energy at most %.4f of the start's%s\n",
       name.c_str(), m.speed, m.speed / speed_bound, m.pressure, m.pressure / pressure_bound,
-      m.stop.empty() ? "" : (" STOPPED: " + m.stop).c_str());
+      m.energy, m.stop.empty() ? "" : (" STOPPED: " + m.stop).c_str());
   EXPECT_EQ(m.stop, "") << name;
   EXPECT_LT(m.speed, speed_bound) << name;
   EXPECT_LT(m.pressure, pressure_bound) << name;
+  EXPECT_LT(m.energy, kEnergyBound) << name;
 }
 
 Scene hydrostatic(const std::string& alpha) {
@@ -114,14 +150,52 @@ TEST(Extremes, HydrostaticAlpha) {
 
 TEST(Extremes, DamBreakCfl) {
   const double H = 2.0;
-  expect_bounded("dam break cfl 0.25", run_and_track(dambreak({"time.cfl=0.25"})),
-                 1.5 * std::sqrt(2 * kG * H), 3 * kRho * kG * H);
+  for (const std::string cfl : {"0.25", "0.5"})
+    expect_bounded("dam break cfl " + cfl, run_and_track(dambreak({"time.cfl=" + cfl})),
+                   1.5 * std::sqrt(2 * kG * H), 3 * kRho * kG * H);
 }
 
 TEST(Extremes, DamBreakZeroViscosity) {
   const double H = 2.0;
   expect_bounded("dam break viscosity 0", run_and_track(dambreak({"fluid.viscosity=0"})),
                  1.5 * std::sqrt(2 * kG * H), 3 * kRho * kG * H);
+}
+
+// A block hitting a wall: the corner of the impact throws a jet up the wall. In the incompressible
+// limit the velocity after an impact is singular where the impact face meets the free surface
+// (pressure-impulse theory), so the jet's tip has no bound in U; a blow-up would feed energy into
+// the flow and speed up the bulk. So: no energy gained, the impact pressure bounded, and at most a
+// jet tip (0.5 % of the particles) above 3 U, nothing above 6 U. Measured: one particle of 400
+// at 17.9 m/s (3.6 U), energy at most 1.0002 of the start's, pressure 0.41 of 50 rho U^2.
+TEST(Extremes, ImpactAtFiveMetresPerSecond) {
+  const double U = 5.0;
+  // The tank is tall (2.9 m) so that the jet up the wall stays inside it to the end.
+  const Scene scene = parse_scene(R"(name: impact
+dimension: 2
+domain: {min: [-0.05, -0.05], max: [1.05, 3.0]}
+fluid: {density: 1000, viscosity: 1.0e-6, gravity: [0, -9.81]}
+particles: {spacing: 0.01}
+time: {end: 0.15, cfl: 0.25}
+geometry:
+  fluid:
+    - {min: [0.5, 0.0], max: [0.7, 0.2], velocity: [5, 0]}
+  walls:
+    - {type: tank, min: [0, 0], max: [0.8, 2.9], layers: 3}
+)",
+                                  "impact.yaml");
+  const Maxima m = run_and_track(scene, 3 * U);
+  EXPECT_EQ(m.stop, "");
+  EXPECT_LT(m.energy, kEnergyBound);
+  EXPECT_LT(m.pressure, 50 * kRho * U * U);
+  // The jet: at most 0.5 % of the particles (2 of 400) above 3 U in any step, none above 6 U.
+  EXPECT_LE(m.fast_count, m.fluid / 200);
+  EXPECT_LT(m.speed, 6 * U);
+  std::printf(
+      "impact at 5 m/s: max speed %.2f m/s (%.2f U), at most %lld of %lld fluid particles above 3 "
+      "U, max pressure %.0f Pa (%.3f of 50 rho U^2), energy at most %.4f of the start's%s\n",
+      m.speed, m.speed / U, static_cast<long long>(m.fast_count), static_cast<long long>(m.fluid),
+      m.pressure, m.pressure / (50 * kRho * U * U), m.energy,
+      m.stop.empty() ? "" : (" STOPPED: " + m.stop).c_str());
 }
 
 // Known instabilities (docs/reliability.md): these fail today and run only in the `long` tier
@@ -139,29 +213,4 @@ TEST(Extremes, KnownInstabilityDamBreakSmallCfl) {
   for (const std::string cfl : {"0.05", "0.1"})
     expect_bounded("dam break cfl " + cfl, run_and_track(dambreak({"time.cfl=" + cfl})),
                    1.5 * std::sqrt(2 * kG * H), 3 * kRho * kG * H);
-}
-
-TEST(Extremes, KnownInstabilityDamBreakCflHalf) {
-  const double H = 2.0;
-  expect_bounded("dam break cfl 0.5", run_and_track(dambreak({"time.cfl=0.5"})),
-                 1.5 * std::sqrt(2 * kG * H), 3 * kRho * kG * H);
-}
-
-TEST(Extremes, KnownInstabilityImpactAtFiveMetresPerSecond) {
-  const double U = 5.0;
-  // The tank is tall (2.9 m) so that the jet up the wall stays inside it to the end.
-  const Scene scene = parse_scene(R"(name: impact
-dimension: 2
-domain: {min: [-0.05, -0.05], max: [1.05, 3.0]}
-fluid: {density: 1000, viscosity: 1.0e-6, gravity: [0, -9.81]}
-particles: {spacing: 0.01}
-time: {end: 0.15, cfl: 0.25}
-geometry:
-  fluid:
-    - {min: [0.5, 0.0], max: [0.7, 0.2], velocity: [5, 0]}
-  walls:
-    - {type: tank, min: [0, 0], max: [0.8, 2.9], layers: 3}
-)",
-                                  "impact.yaml");
-  expect_bounded("impact at 5 m/s", run_and_track(scene), 3 * U, 50 * kRho * U * U);
 }
