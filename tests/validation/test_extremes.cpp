@@ -29,6 +29,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 
 #include "sisph/config/scene_loader.hpp"
 #include "sisph/core/error.hpp"
@@ -196,6 +197,80 @@ geometry:
       m.speed, m.speed / U, static_cast<long long>(m.fast_count), static_cast<long long>(m.fluid),
       m.pressure, m.pressure / (50 * kRho * U * U), m.energy,
       m.stop.empty() ? "" : (" STOPPED: " + m.stop).c_str());
+}
+
+// A body ten times as dense as the fluid (a 6 cm square of 10 000 kg/m^3, d0 = 1 cm) released at
+// rest at mid-depth in water 0.5 m deep sinks to the floor; without a contact model the body guard
+// must stop the run with its message before it lands (docs/reliability.md, "Guards at run time").
+// Until then: bounded fluid speed (3 times the free-fall speed over the drop), the coupling
+// converged every step, the box level within 5 degrees, and the pressure below 10 times the
+// pressure scale P = rho g H + (rho_b - rho) g a (the hydrostatic pressure at the floor plus the
+// box's excess weight over its width). The fluid cases above allow 3 times their scale; here
+// single particles next to the moving box reach 5.5 P for a step (the near-wall pressure spikes
+// of docs/reliability.md; the box's force swings by 2-4 times its weight from step to step, which
+// its mass filters), so 10 P bounds a blow-up, not that noise. Measured (1 rank): it sinks at up
+// to 1.76 m/s, tilts to 2.9 degrees, fluid at most 5.07 m/s (0.67 of the bound), pressure at most
+// 55.7 kPa (5.5 P, at t = 0.218 s with the box 0.14 m above the floor), and the guard stops it at
+// t = 0.297 s.
+TEST(Extremes, BodyTenTimesAsDenseSinksUntilTheGuardStopsIt) {
+  const Scene scene = parse_scene(R"(name: dense_box
+dimension: 2
+domain: {min: [-0.05, -0.05], max: [0.65, 0.85]}
+fluid: {density: 1000, viscosity: 1.0e-6, gravity: [0, -9.81]}
+particles: {spacing: 0.01}
+time: {end: 0.5, dt: 5.0e-4}
+pressure: {alpha: 0.01, no_tension: false, gradient_correction: true, rtol: 1.0e-8}
+shifting: {enabled: true, scaling: velocity}
+output: {interval: 0}
+geometry:
+  fluid:
+    - {min: [0, 0], max: [0.6, 0.5]}
+  walls:
+    - {type: tank, min: [0, 0], max: [0.6, 0.8], layers: 3}
+bodies:
+  - {name: box, shape: {type: box, size: [0.06, 0.06]}, density: 10000, position: [0.3, 0.35]}
+)",
+                                  "dense_box.yaml");
+  const double depth = 0.5, a = 0.06, rho_b = 10000.0, y0 = 0.35;
+  const double drop = y0 - 0.5 * a;
+  const double speed_bound = 3.0 * std::sqrt(2.0 * kG * drop);
+  const double scale = kRho * kG * depth + (rho_b - kRho) * kG * a;
+  const double pressure_bound = 10.0 * scale;
+  Simulation<2> sim(MPI_COMM_WORLD, scene, {{}, {}, false});
+  double speed = 0.0, pressure = 0.0, tilt = 0.0, sink = 0.0;
+  std::string stop;
+  try {
+    while (sim.time() < scene.time.end - 1e-9) {
+      sim.step();
+      const auto& p = sim.particles();
+      double s = 0.0, pr = 0.0;
+      for (std::size_t i = 0; i < p.n_owned; ++i) {
+        if (p.kind[i] != Kind::Fluid) continue;
+        s = std::max(s, p.v[i].norm());
+        pr = std::max(pr, p.p[i]);
+      }
+      speed = std::max(speed, all_max(MPI_COMM_WORLD, s));
+      if (sim.steps() > 1) pressure = std::max(pressure, all_max(MPI_COMM_WORLD, pr));
+      tilt = std::max(tilt, std::abs(sim.bodies().flume_angle(0)) * 180.0 / std::numbers::pi);
+      sink = std::max(sink, -sim.bodies().body(0).state().velocity[1]);
+    }
+  } catch (const RunError& e) {
+    stop = e.what();
+  }
+  const double bottom = sim.bodies().body(0).state().position[1] - 0.5 * a;
+  std::printf(
+      "dense box: stopped at t = %.4f s with its bottom %.4f m above the floor; sank at up to "
+      "%.3f m/s, tilt at most %.2f deg; fluid speed %.3f m/s (%.3f of bound), pressure %.0f Pa "
+      "(%.2f times the scale P, bound 10)\n  stop: %s\n",
+      sim.time(), bottom, sink, tilt, speed, speed / speed_bound, pressure, pressure / scale,
+      stop.c_str());
+  EXPECT_NE(stop.find("body 'box' came within a particle spacing of wall 0"), std::string::npos)
+      << stop;
+  EXPECT_LT(bottom, 0.03) << "it sank most of the way";
+  EXPECT_LT(speed, speed_bound);
+  EXPECT_LT(pressure, pressure_bound);
+  EXPECT_LT(tilt, 5.0);
+  EXPECT_EQ(sim.bodies().unconverged_steps(), 0);
 }
 
 // Known instabilities (docs/reliability.md): these fail today and run only in the `long` tier

@@ -2,7 +2,8 @@
 // surface without the coupling blowing up (inputs/light_box_2d.yaml, d0 = 5 mm: its floating draft
 // is two spacings; docs/validation.md, "Light box rising"):
 // to 0.3 s it rises by more than 0.08 m, to within 1 cm of its floating height, tilted by less
-// than 5 degrees; every step's coupling converges, the fastest fluid stays below 6 m/s, no fluid
+// than 5 degrees; every step's coupling converges, the fastest fluid stays below 6 m/s and the
+// pressure below 10 times its scale (the body-density extremes of issue 6), no fluid
 // enters a wall or the box or leaves the domain. That it then floats is not asserted: from
 // about 0.4 s the free surface around it breaks up into spray (docs/rigid-bodies.md).
 // The floating height is the level the water falls to once the box is out (the fluid's area plus
@@ -23,7 +24,7 @@ namespace {
 
 struct LightBoxRun {
   double release = 0.0, floating = 0.0, highest = 0.0, final_height = 0.0;
-  double worst_tilt = 0.0, fastest = 0.0;
+  double worst_tilt = 0.0, fastest = 0.0, highest_pressure = 0.0, pressure_scale = 0.0;
   int most_iterations = 0;
 };
 
@@ -41,14 +42,21 @@ LightBoxRun run_light_box(double t_end) {
   const double fluid_area = static_cast<double>(sim.counts().fluid) * d0 * d0;
   r.floating = (fluid_area + w * draft) / tank + 0.5 * h - draft;
   r.release = sim.bodies().body(0).state().position[1];
+  const double depth = s.fluid_blocks[0].max[1] - s.fluid_blocks[0].min[1];
+  r.pressure_scale = s.fluid.density * 9.81 * depth + (s.fluid.density - b.density) * 9.81 * h;
   r.highest = r.release;
   while (sim.time() < s.time.end - 1e-9) {
     sim.step();
     const auto& P = sim.particles();
-    double vmax = 0.0;
+    double vmax = 0.0, pmax = 0.0;
     for (std::size_t i = 0; i < P.n_owned; ++i)
-      if (P.kind[i] == Kind::Fluid) vmax = std::max(vmax, P.v[i].norm());
+      if (P.kind[i] == Kind::Fluid) {
+        vmax = std::max(vmax, P.v[i].norm());
+        pmax = std::max(pmax, P.p[i]);
+      }
     r.fastest = std::max(r.fastest, all_max(MPI_COMM_WORLD, vmax));
+    if (sim.steps() > 1)
+      r.highest_pressure = std::max(r.highest_pressure, all_max(MPI_COMM_WORLD, pmax));
     const double y = sim.bodies().body(0).state().position[1];
     const double tilt = std::abs(sim.bodies().flume_angle(0)) * 180.0 / std::numbers::pi;
     r.highest = std::max(r.highest, y);
@@ -59,10 +67,10 @@ LightBoxRun run_light_box(double t_end) {
   if (comm_rank(MPI_COMM_WORLD) == 0)
     std::printf(
         "light box to %.2f s: centre from %.4f m up to %.4f m, %.4f m at the end (floating "
-        "height %.4f m); tilt at most %.2f deg; fastest fluid %.3f m/s; at most %d coupling "
-        "iterations a step\n",
+        "height %.4f m); tilt at most %.2f deg; fastest fluid %.3f m/s; highest fluid pressure "
+        "%.0f Pa; at most %d coupling iterations a step\n",
         sim.time(), r.release, r.highest, r.final_height, r.floating, r.worst_tilt, r.fastest,
-        r.most_iterations);
+        r.highest_pressure, r.most_iterations);
   EXPECT_EQ(sim.bodies().unconverged_steps(), 0);
   EXPECT_EQ(sim.boundary_counts().fluid_in_walls_max, 0);
   EXPECT_EQ(sim.boundary_counts().fluid_outside_domain_max, 0);
@@ -78,4 +86,9 @@ TEST(LightBox, RisesToItsFloatingHeightAndBreaches) {
   EXPECT_LT(std::abs(r.final_height - r.floating), 0.01) << "it has reached the surface";
   EXPECT_LT(r.worst_tilt, 5.0);
   EXPECT_LT(r.fastest, 6.0);
+  // Pressure: below 10 times the scale rho g H + (rho - rho_b) g h (the water's depth, the box's
+  // excess buoyancy over its width), the blow-up bound of the dense body in test_extremes; single
+  // particles next to the moving box reach 6.9 times it for a step (measured 19.7 kPa, the
+  // near-wall pressure spikes of docs/reliability.md).
+  EXPECT_LT(r.highest_pressure, 10.0 * r.pressure_scale);
 }
