@@ -89,15 +89,9 @@ int zoltan_num_obj(void* data, int* ierr) {
 }
 
 template <int D>
-struct ObjList {
-  const Particles<D>* ps;
-};
-
-template <int D>
 void zoltan_obj_list(void* data, int num_gid, int num_lid, ZOLTAN_ID_PTR gids, ZOLTAN_ID_PTR lids,
                      int wdim, float* wgts, int* ierr) {
-  const auto& ol = *static_cast<ObjList<D>*>(data);
-  const auto& ps = *ol.ps;
+  const auto& ps = *static_cast<Particles<D>*>(data);
   for (std::size_t i = 0; i < ps.n_owned; ++i) {
     // The 64-bit gid is split over kGidEntries ids; Zoltan only compares them for identity.
     std::memcpy(gids + i * static_cast<std::size_t>(num_gid), &ps.gid[i], sizeof(std::int64_t));
@@ -313,8 +307,7 @@ void Domain<D>::Impl::update_subdomains() {
 
 template <int D>
 void Domain<D>::Impl::partition(Particles<D>& ps, std::vector<int>& dest) {
-  ObjList<D> objects{&ps};
-  check_zoltan(Zoltan_Set_Obj_List_Fn(zz, &zoltan_obj_list<D>, &objects), "Zoltan_Set_Obj_List_Fn");
+  check_zoltan(Zoltan_Set_Obj_List_Fn(zz, &zoltan_obj_list<D>, &ps), "Zoltan_Set_Obj_List_Fn");
   check_zoltan(Zoltan_Set_Geom_Multi_Fn(zz, &zoltan_geom_multi<D>, &ps),
                "Zoltan_Set_Geom_Multi_Fn");
   check_zoltan(Zoltan_Set_Num_Obj_Fn(zz, &zoltan_num_obj<D>, &ps), "Zoltan_Set_Num_Obj_Fn");

@@ -295,10 +295,10 @@ void BodyCoupling<D>::unpack(const std::vector<double>& state) {
   const std::size_t head = per * bodies_.size() + 1, n = load_.size();
   // The secant count: a whole number of at most 2 per unknown (as converged_or_update keeps).
   const double count = state.size() > head ? state[head] : -1.0;
-  if (!(count >= 0.0 && count <= 2.0 * static_cast<double>(n) && count == std::floor(count)))
-    throw InputError("checkpoint: its rigid-body state does not match the scene's bodies");
-  const auto columns = static_cast<std::size_t>(count);
-  if (state.size() != head + 1 + 2 * n * columns)
+  const bool whole =
+      count >= 0.0 && count <= 2.0 * static_cast<double>(n) && count == std::floor(count);
+  const auto columns = whole ? static_cast<std::size_t>(count) : std::size_t{0};
+  if (!whole || state.size() != head + 1 + 2 * n * columns)
     throw InputError("checkpoint: its rigid-body state does not match the scene's bodies");
   const double* s = state.data();
   for (std::size_t b = 0; b < bodies_.size(); ++b) {

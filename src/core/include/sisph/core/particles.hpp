@@ -54,7 +54,7 @@ struct Particles {
   void drop_ghosts() { resize(n_owned); }
 
   void push_back(const Vec<D>& xi, const Vec<D>& vi, double pi, std::int64_t g, Kind k,
-                 std::int32_t t, const Vec<D>& body_frame = Vec<D>::Zero(), float work = 1.0f) {
+                 std::int32_t t, const Vec<D>& body_frame = Vec<D>::Zero()) {
     x.push_back(xi);
     v.push_back(vi);
     p.push_back(pi);
@@ -62,7 +62,7 @@ struct Particles {
     kind.push_back(k);
     tag.push_back(t);
     xb.push_back(body_frame);
-    load.push_back(work);
+    load.push_back(1.0f);
   }
 };
 
