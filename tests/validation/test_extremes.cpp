@@ -29,6 +29,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <numbers>
 
 #include "sisph/config/scene_loader.hpp"
@@ -58,8 +59,10 @@ struct Maxima {
   std::string stop;        ///< the RunError's message, if the run stopped
 };
 
-/// Runs the scene to its end time and returns the largest fluid speed and pressure over every step.
-Maxima run_and_track(const Scene& scene, double fast = 1e300) {
+/// Runs the scene to its end time and returns the largest fluid speed and pressure over every step;
+/// `after_step` (if given) sees the simulation after every step that completed.
+Maxima run_and_track(const Scene& scene, double fast = 1e300,
+                     const std::function<void(const Simulation<2>&)>& after_step = {}) {
   Simulation<2> sim(MPI_COMM_WORLD, scene, {{}, {}, false});
   Maxima m;
   const Vec<2> g = to_vec<2>(scene.fluid.gravity);
@@ -97,6 +100,7 @@ Maxima run_and_track(const Scene& scene, double fast = 1e300) {
         m.first_pressure = all_max(MPI_COMM_WORLD, pr);
       else
         m.pressure = std::max(m.pressure, all_max(MPI_COMM_WORLD, pr));
+      if (after_step) after_step(sim);
     }
   } catch (const RunError& e) {
     m.stop = e.what();
@@ -236,41 +240,29 @@ bodies:
   const double speed_bound = 3.0 * std::sqrt(2.0 * kG * drop);
   const double scale = kRho * kG * depth + (rho_b - kRho) * kG * a;
   const double pressure_bound = 10.0 * scale;
-  Simulation<2> sim(MPI_COMM_WORLD, scene, {{}, {}, false});
-  double speed = 0.0, pressure = 0.0, tilt = 0.0, sink = 0.0;
-  std::string stop;
-  try {
-    while (sim.time() < scene.time.end - 1e-9) {
-      sim.step();
-      const auto& p = sim.particles();
-      double s = 0.0, pr = 0.0;
-      for (std::size_t i = 0; i < p.n_owned; ++i) {
-        if (p.kind[i] != Kind::Fluid) continue;
-        s = std::max(s, p.v[i].norm());
-        pr = std::max(pr, p.p[i]);
-      }
-      speed = std::max(speed, all_max(MPI_COMM_WORLD, s));
-      if (sim.steps() > 1) pressure = std::max(pressure, all_max(MPI_COMM_WORLD, pr));
-      tilt = std::max(tilt, std::abs(sim.bodies().flume_angle(0)) * 180.0 / std::numbers::pi);
-      sink = std::max(sink, -sim.bodies().body(0).state().velocity[1]);
-    }
-  } catch (const RunError& e) {
-    stop = e.what();
-  }
-  const double bottom = sim.bodies().body(0).state().position[1] - 0.5 * a;
+  double tilt = 0.0, sink = 0.0, bottom = 0.0, t = 0.0;
+  long unconverged = 0;
+  const Maxima m = run_and_track(scene, 1e300, [&](const Simulation<2>& sim) {
+    const auto& body = sim.bodies().body(0).state();
+    tilt = std::max(tilt, std::abs(sim.bodies().flume_angle(0)) * 180.0 / std::numbers::pi);
+    sink = std::max(sink, -body.velocity[1]);
+    bottom = body.position[1] - 0.5 * a;
+    t = sim.time();
+    unconverged = sim.bodies().unconverged_steps();
+  });
   std::printf(
-      "dense box: stopped at t = %.4f s with its bottom %.4f m above the floor; sank at up to "
+      "dense box: last step at t = %.4f s with its bottom %.4f m above the floor; sank at up to "
       "%.3f m/s, tilt at most %.2f deg; fluid speed %.3f m/s (%.3f of bound), pressure %.0f Pa "
       "(%.2f times the scale P, bound 10)\n  stop: %s\n",
-      sim.time(), bottom, sink, tilt, speed, speed / speed_bound, pressure, pressure / scale,
-      stop.c_str());
-  EXPECT_NE(stop.find("body 'box' came within a particle spacing of wall 0"), std::string::npos)
-      << stop;
+      t, bottom, sink, tilt, m.speed, m.speed / speed_bound, m.pressure, m.pressure / scale,
+      m.stop.c_str());
+  EXPECT_NE(m.stop.find("body 'box' came within a particle spacing of wall 0"), std::string::npos)
+      << m.stop;
   EXPECT_LT(bottom, 0.03) << "it sank most of the way";
-  EXPECT_LT(speed, speed_bound);
-  EXPECT_LT(pressure, pressure_bound);
+  EXPECT_LT(m.speed, speed_bound);
+  EXPECT_LT(m.pressure, pressure_bound);
   EXPECT_LT(tilt, 5.0);
-  EXPECT_EQ(sim.bodies().unconverged_steps(), 0);
+  EXPECT_EQ(unconverged, 0);
 }
 
 // Known instabilities (docs/reliability.md): these fail today and run only in the `long` tier

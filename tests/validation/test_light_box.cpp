@@ -43,7 +43,8 @@ LightBoxRun run_light_box(double t_end) {
   r.floating = (fluid_area + w * draft) / tank + 0.5 * h - draft;
   r.release = sim.bodies().body(0).state().position[1];
   const double depth = s.fluid_blocks[0].max[1] - s.fluid_blocks[0].min[1];
-  r.pressure_scale = s.fluid.density * 9.81 * depth + (s.fluid.density - b.density) * 9.81 * h;
+  const double g = std::abs(s.fluid.gravity[1]);
+  r.pressure_scale = s.fluid.density * g * depth + (s.fluid.density - b.density) * g * h;
   r.highest = r.release;
   while (sim.time() < s.time.end - 1e-9) {
     sim.step();
