@@ -113,6 +113,14 @@ struct PpeSolver::Impl {
   int solves_since_setup = 0;  ///< solves with the current preconditioner (0: none set up)
   std::uint64_t row_key = 0;   ///< LinearSystem::row_key of the current preconditioner's setup
 
+  /// A new KSP (the options prefix ppe_, configured at the next solve); the last one freed.
+  void renew_ksp() {
+    if (ksp) check(KSPDestroy(&ksp), "KSPDestroy");
+    check(KSPCreate(comm, &ksp), "KSPCreate");
+    check(KSPSetOptionsPrefix(ksp, "ppe_"), "KSPSetOptionsPrefix");
+    configured = false;
+  }
+
   ~Impl() {
     pin.reset();
     if (A) MatDestroy(&A);
@@ -176,8 +184,7 @@ struct PpeSolver::Impl {
 PpeSolver::PpeSolver(MPI_Comm comm, const PpeParams& params) : impl_(std::make_unique<Impl>()) {
   impl_->comm = comm;
   impl_->params = params;
-  check(KSPCreate(comm, &impl_->ksp), "KSPCreate");
-  check(KSPSetOptionsPrefix(impl_->ksp, "ppe_"), "KSPSetOptionsPrefix");
+  impl_->renew_ksp();
 }
 
 PpeSolver::~PpeSolver() = default;
@@ -376,6 +383,15 @@ SolveStats PpeSolver::solve_again(std::span<const double> rhs, std::span<double>
 }
 
 SolveStats PpeSolver::solve(const LinearSystem& sys, std::span<double> xsol) {
+  return solve(sys, xsol, nullptr);
+}
+
+SolveStats PpeSolver::solve_releasing(LinearSystem& sys, std::span<double> xsol) {
+  return solve(sys, xsol, &sys);
+}
+
+SolveStats PpeSolver::solve(const LinearSystem& sys, std::span<double> xsol,
+                            LinearSystem* release) {
   auto& m = *impl_;
   SolveStats st;
   const auto n = static_cast<PetscInt>(sys.local_rows());
@@ -404,6 +420,27 @@ SolveStats PpeSolver::solve(const LinearSystem& sys, std::span<double> xsol) {
   }
   const bool pinned = m.pin.row >= 0;
   const bool singular = sys.constant_null_space && !pinned;
+
+  // Collective decision: a rank whose own row count did not change must still take part.
+  int changed = (m.n_local != n || m.n_global != N) ? 1 : 0, any_changed = 0;
+  MPI_Allreduce(&changed, &any_changed, 1, MPI_INT, MPI_MAX, m.comm);
+  if (any_changed || m.last_symmetric != sys.symmetric || m.last_singular != singular)
+    m.configured = false;  // (below: the preconditioner is then set up anew)
+  // A hierarchy is only reused for the rows it was built on (the same unknowns in the same order
+  // on every rank; a stale hierarchy on shifted rows stalls the Krylov method). Collective, so
+  // every rank decides the same.
+  bool rebuild = !m.configured || m.solves_since_setup == 0 ||
+                 m.solves_since_setup >= std::max(1, m.params.amg_reuse_steps);
+  if (!rebuild) {
+    int other_rows = sys.row_key != m.row_key ? 1 : 0, any_other = 0;
+    MPI_Allreduce(&other_rows, &any_other, 1, MPI_INT, MPI_MAX, m.comm);
+    rebuild = any_other != 0;
+  }
+  if (rebuild) {
+    // The last solver goes before the new matrix is made: the KSP held the last matrix, hypre's
+    // copy of it and the AMG hierarchy until its next setup, so that a step held two matrices.
+    m.renew_ksp();
+  }
   // The sparsity changes every step (particles move), so the matrix is built anew, with exact
   // preallocation from the row lists.
   if (m.A) check(MatDestroy(&m.A), "MatDestroy");
@@ -415,16 +452,8 @@ SolveStats PpeSolver::solve(const LinearSystem& sys, std::span<double> xsol) {
     check(MatSetNullSpace(m.A, ns), "MatSetNullSpace");
     check(MatNullSpaceDestroy(&ns), "MatNullSpaceDestroy");
   }
-
-  // Collective decision: a rank whose own row count did not change must still take part.
-  int changed = (m.n_local != n || m.n_global != N) ? 1 : 0, any_changed = 0;
-  MPI_Allreduce(&changed, &any_changed, 1, MPI_INT, MPI_MAX, m.comm);
   if (any_changed) {
-    // The number of unknowns changed (free-surface particles come and go): the KSP and its
-    // preconditioner must forget the old sizes.
-    check(KSPReset(m.ksp), "KSPReset");
-    m.configured = false;
-    m.solves_since_setup = 0;
+    // The number of unknowns changed (free-surface particles come and go).
     if (m.b) VecDestroy(&m.b);
     if (m.x) VecDestroy(&m.x);
     check(MatCreateVecs(m.A, &m.x, &m.b), "MatCreateVecs");
@@ -444,24 +473,12 @@ SolveStats PpeSolver::solve(const LinearSystem& sys, std::span<double> xsol) {
     check(VecSet(m.pin.response, 0.0), "VecSet");
   }
   const double b_row = m.load(sys.rhs, xsol);
+  if (release) release->release_entries();
   PetscLogEventEnd(events().assembly, 0, 0, 0, 0);
   double t1 = MPI_Wtime();
   st.assembly_seconds = t1 - t0;
 
-  if (!m.configured || m.last_symmetric != sys.symmetric || m.last_singular != singular) {
-    m.configure(sys.symmetric, singular);
-    m.solves_since_setup = 0;
-  }
-  // A hierarchy is only reused for the rows it was built on (the same unknowns in the same order
-  // on every rank; a stale hierarchy on shifted rows stalls the Krylov method). Collective, so
-  // every rank decides the same.
-  bool rebuild =
-      m.solves_since_setup == 0 || m.solves_since_setup >= std::max(1, m.params.amg_reuse_steps);
-  if (!rebuild) {
-    int other_rows = sys.row_key != m.row_key ? 1 : 0, any_other = 0;
-    MPI_Allreduce(&other_rows, &any_other, 1, MPI_INT, MPI_MAX, m.comm);
-    rebuild = any_other != 0;
-  }
+  if (!m.configured) m.configure(sys.symmetric, singular);
   m.set_up(rebuild, sys.row_key, st, t1);
 
   if (!pinned) {

@@ -481,7 +481,7 @@ struct Simulation<D>::Impl {
       }
       SolveStats st;
       try {
-        st = iteration == 0 ? ppe.solve(sys, sol)
+        st = iteration == 0 ? ppe.solve_releasing(sys, sol)
                             : ppe.solve_again(std::span<const double>(sys.rhs), sol);
       } catch (const RunError& e) {  // KSP's reason is the same on every rank
         throw detail::StopError(std::string(e.what()) + ", " + where());

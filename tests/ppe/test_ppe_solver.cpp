@@ -156,3 +156,59 @@ TEST(PpeSolver, SingularNonsymmetricSystemIsMadeCompatibleByAUniformSource) {
   for (std::size_t i = 0; i < b2.size(); ++i) b2[i] += std::cos(0.9 * static_cast<double>(i));
   solve_and_check(solver, r, b2, true);
 }
+
+// The simulation's solve: the entries go once the matrix holds them (the step's peak of memory
+// is the preconditioner's setup), and the solution is that of solve(), on the pinned path too
+// (its second matrix is taken from the entries as well).
+TEST(PpeSolver, SolveReleasingFreesTheEntriesAndSolvesTheSame) {
+  const auto r = rows(40, true);
+  std::vector<double> b(r.size()), b2(r.size());
+  for (std::size_t i = 0; i < b.size(); ++i) {
+    b[i] = std::sin(1.7 * static_cast<double>(i)) + 0.3;
+    b2[i] = b[i] + std::cos(0.9 * static_cast<double>(i));
+  }
+  PpeParams params;
+  params.rtol = 1e-12;
+  const auto [lo, hi] = block(static_cast<std::int64_t>(r.size()));
+  const auto nloc = static_cast<std::size_t>(hi - lo);
+  PpeSolver kept(MPI_COMM_WORLD, params), released(MPI_COMM_WORLD, params);
+  std::vector<double> xk(nloc, 0.3), xr(nloc, 0.3);
+  const LinearSystem whole = system_of(r, b, false);
+  LinearSystem sys = whole;
+  kept.solve(whole, xk);
+  released.solve_releasing(sys, xr);
+  EXPECT_EQ(sys.cols.capacity(), 0U);
+  EXPECT_EQ(sys.vals.capacity(), 0U);
+  EXPECT_EQ(sys.local_rows(), whole.local_rows());
+  EXPECT_EQ(sys.rhs, whole.rhs);
+  for (std::size_t i = 0; i < nloc; ++i) EXPECT_NEAR(xr[i], xk[i], 1e-12) << "row " << lo + i;
+  // A coupling iteration after it: the matrix is the solver's own.
+  std::vector<double> local(b2.begin() + lo, b2.begin() + hi);
+  kept.solve_again(local, xk);
+  released.solve_again(local, xr);
+  for (std::size_t i = 0; i < nloc; ++i) EXPECT_NEAR(xr[i], xk[i], 1e-12) << "row " << lo + i;
+}
+
+// The entries are sized to the step's rows: allocated anew only when too small or more than a
+// quarter too large (growing entry by entry left up to twice the room).
+TEST(LinearSystem, ClearForSizesTheEntriesToTheRows) {
+  LinearSystem sys;
+  for (int i = 0; i < 1000; ++i) sys.add(i, 1.0);
+  sys.end_row(0.0);
+  sys.clear_for(10, 100);
+  EXPECT_EQ(sys.local_rows(), 0);
+  EXPECT_TRUE(sys.cols.empty());
+  EXPECT_GE(sys.cols.capacity(), 100U);
+  EXPECT_LE(sys.cols.capacity(), 125U);
+  EXPECT_GE(sys.vals.capacity(), 100U);
+  EXPECT_LE(sys.vals.capacity(), 125U);
+  const auto* before = sys.cols.data();
+  sys.clear_for(10, 90);  // within a quarter: kept
+  EXPECT_EQ(sys.cols.data(), before);
+  sys.clear_for(10, 200);  // too small: sized anew
+  EXPECT_GE(sys.cols.capacity(), 200U);
+  EXPECT_LE(sys.cols.capacity(), 250U);
+  sys.release_entries();
+  EXPECT_EQ(sys.cols.capacity(), 0U);
+  EXPECT_EQ(sys.local_rows(), 0);
+}

@@ -1,6 +1,7 @@
 #pragma once
 /// A distributed sparse linear system in plain arrays: this rank's rows, numbered contiguously
 /// from first_row, with global column indices (rows of other ranks included).
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -37,6 +38,25 @@ struct LinearSystem {
     rhs.clear();
     poisson_row.clear();
   }
+  /// clear(), with room for `rows` rows of `entries` entries in all, sized to them: the arrays
+  /// are allocated anew when they are too small or more than a quarter too large. Growing entry
+  /// by entry would leave up to twice the room (the entries are the largest arrays of a step:
+  /// 16 bytes each, about 70 a fluid row in 3D) and hold the old and new arrays at once.
+  void clear_for(std::size_t rows, std::size_t entries) {
+    clear();
+    fit(offsets, rows + 1);
+    fit(cols, entries);
+    fit(vals, entries);
+    fit(rhs, rows);
+    fit(poisson_row, rows);
+    offsets.assign(1, 0);
+  }
+  /// Frees the entries (cols and vals), keeping the rows, their right-hand sides and
+  /// local_rows(): once a solver holds the matrix (PpeSolver::solve_releasing).
+  void release_entries() {
+    std::vector<std::int64_t>().swap(cols);
+    std::vector<double>().swap(vals);
+  }
   /// Appends an entry to the row being built.
   void add(std::int64_t col, double v) {
     cols.push_back(col);
@@ -48,6 +68,14 @@ struct LinearSystem {
     rhs.push_back(b);
     poisson_row.push_back(poisson ? 1 : 0);
     offsets.push_back(static_cast<std::int64_t>(cols.size()));
+  }
+
+ private:
+  template <class T>
+  static void fit(std::vector<T>& v, std::size_t n) {
+    if (v.capacity() >= n && v.capacity() - n <= n / 4) return;
+    std::vector<T>().swap(v);
+    v.reserve(n);
   }
 };
 

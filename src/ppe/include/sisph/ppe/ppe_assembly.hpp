@@ -48,7 +48,20 @@ void assemble_ppe(LinearSystem& sys, const NeighbourList& nl, std::span<const Ve
                   double volume, std::span<const Kind> kind, std::span<const std::int64_t> row,
                   std::span<const std::uint8_t> fixed, std::span<const double> fluid_source,
                   const WallRows& walls) {
-  sys.clear();
+  {
+    // The rows and at most the entries below: fluid rows list their neighbours, wall rows their
+    // extrapolation's fluid, each with the diagonal.
+    std::size_t rows = 0, entries = 0;
+    for (std::size_t i = 0; i < nl.n_rows(); ++i) {
+      if (row[i] < 0) continue;
+      ++rows;
+      entries += 1;
+      if (!ppe_unknown(row, fixed, i)) continue;
+      entries +=
+          kind[i] == Kind::Fluid ? nl.row(i).size() : walls.offsets[i + 1] - walls.offsets[i];
+    }
+    sys.clear_for(rows, entries);
+  }
   const double eta2 = 0.01 * k.h * k.h;
   const double support = k.support();
   bool has_wall_rows = false;

@@ -41,6 +41,11 @@ class PpeSolver {
   /// Solves the system; x holds the initial guess of the local rows on entry and the solution on
   /// return. Throws RunError when KSP diverges or hits its iteration limit.
   SolveStats solve(const LinearSystem& sys, std::span<double> x);
+  /// solve(), releasing sys's entries (LinearSystem::release_entries) once the matrix holds them,
+  /// before the preconditioner's setup: they are a step's largest arrays, and the setup is its
+  /// peak of memory (docs/performance.md, "Memory"). sys keeps its rows and right-hand side
+  /// (solve_again).
+  SolveStats solve_releasing(LinearSystem& sys, std::span<double> x);
   /// Solves again with the operator and preconditioner of the last solve() and a new right-hand
   /// side (the same local rows), x the initial guess on entry: a rigid-body coupling iteration
   /// changes only the right-hand side. Throws RunError as solve().
@@ -50,6 +55,7 @@ class PpeSolver {
   void discard_preconditioner();
 
  private:
+  SolveStats solve(const LinearSystem& sys, std::span<double> x, LinearSystem* release);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
