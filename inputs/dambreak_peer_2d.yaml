@@ -19,11 +19,14 @@ time:
   dt_max: 2.0e-3
 pressure:
   alpha: 0.01
-  rtol: 1.0e-6    # as accurate as 1e-8, a quarter fewer iterations (docs/performance.md)
-  # The fastest solver settings measured on this scene, each as accurate on the 2D dam break's
-  # front as the defaults (docs/performance.md, "Speed against accuracy"): GMRES (one V-cycle an
-  # iteration), one smoothing sweep each way of the V-cycle, and the AMG hierarchy kept over up
-  # to 5 steps (the rows stay the same particles meanwhile).
+  # 1e-5: the front at 0.1-0.3 s within 1.4 cm of 1e-6's, 27 % fewer iterations (docs/performance.md,
+  # "Against the peers"; the 2D dam break at 2 cm: 1.80 % against Martin & Moyce).
+  rtol: 1.0e-5
+  # The fastest solver settings measured on this scene (docs/performance.md, "Speed against
+  # accuracy": on the 2D dam break's front at 2 cm, with rtol 1e-5, 2.79 % against the defaults'
+  # 2.34 %, within the toe's round-off spread): GMRES (one V-cycle an iteration), one smoothing
+  # sweep each way of the V-cycle, and the AMG hierarchy kept over up to 5 steps (the rows stay
+  # the same particles meanwhile).
   ksp_type: gmres
   smoother: forward_backward
   amg_reuse_steps: 5
