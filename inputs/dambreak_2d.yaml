@@ -18,7 +18,16 @@ time:
   dt_max: 2.0e-3
 pressure:
   alpha: 0.01
-  rtol: 1.0e-6    # as accurate as 1e-8, a quarter fewer iterations (docs/performance.md)
+  # The peer scene's solver settings (inputs/dambreak_peer_2d.yaml is this scene at 1 cm): rtol
+  # 1e-5, GMRES (one V-cycle an iteration), one smoothing sweep each way of the V-cycle, and the
+  # AMG hierarchy kept over up to 5 steps (the rows stay the same particles meanwhile). At 2 cm
+  # the front is 2.79 % from Martin & Moyce against 2.34 % with the default solver at rtol 1e-6,
+  # within the toe's round-off spread, and the run is a fifth faster (docs/performance.md,
+  # "Speed against accuracy").
+  rtol: 1.0e-5
+  ksp_type: gmres
+  smoother: forward_backward
+  amg_reuse_steps: 5
 shifting:
   enabled: true   # keeps the particle distribution regular through the impact on the far wall
   # 0.2, below the shift's own limit of about 0.25 (docs/method.md, step 10): 0.5 overshot, and

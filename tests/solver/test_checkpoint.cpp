@@ -32,10 +32,13 @@ State gather(MPI_Comm comm, const Particles<2>& p) { return test::gather_state(c
 
 using test::worst_relative;
 
+/// The shipped dam break at 4 cm with a fresh AMG setup every step: a run that writes no
+/// checkpoint is then the same run as one that does (with the scene's kept hierarchy the writing
+/// run sets up anew after it, as its restart does: RestartWithAKeptPreconditionerContinuesBitwise).
 Scene small_dambreak() {
-  return load_scene(
-      std::string(SISPH_SOURCE_DIR) + "/inputs/dambreak_2d.yaml",
-      {"particles.spacing=0.04", "time.dt=0.001", "pressure.rtol=1e-12", "time.end=1"});
+  return load_scene(std::string(SISPH_SOURCE_DIR) + "/inputs/dambreak_2d.yaml",
+                    {"particles.spacing=0.04", "time.dt=0.001", "pressure.rtol=1e-12", "time.end=1",
+                     "pressure.amg_reuse_steps=1"});
 }
 
 const RunOptions kQuiet{{}, {}, false};

@@ -189,16 +189,22 @@ TEST(Extremes, HydrostaticAlphaAboveTwoThirdsIsRefused) {
       0.2);
 }
 
+// With the default solver (a BoomerAMG setup every step); the shipped scene's kept hierarchy
+// at the largest CFL number is the next test.
 TEST(Extremes, DamBreakCfl) {
   const double H = 2.0;
   for (const std::string cfl : {"0.05", "0.1", "0.25", "0.5"})
-    expect_bounded("dam break cfl " + cfl, run_and_track(dambreak({"time.cfl=" + cfl})),
+    expect_bounded("dam break cfl " + cfl,
+                   run_and_track(dambreak({"time.cfl=" + cfl, "pressure.ksp_type=default",
+                                           "pressure.smoother=symmetric",
+                                           "pressure.amg_reuse_steps=1", "pressure.rtol=1e-6"})),
                    1.5 * std::sqrt(2 * kG * H), 3 * kRho * kG * H);
 }
 
-// The AMG hierarchy kept over 5 steps (GMRES, the forward-backward smoother: the peer scene's
-// settings) at the largest CFL number: in the third step (dt = 15 ms) the kept hierarchy was too
-// stale and GMRES broke down; that solve now sets the hierarchy up anew and solves again.
+// The AMG hierarchy kept over 5 steps (GMRES, the forward-backward smoother: the shipped dam
+// breaks' settings, set here as well so that the case stays) at the largest CFL number: in the
+// third step (dt = 15 ms) the kept hierarchy was too stale and GMRES broke down; that solve now
+// sets the hierarchy up anew and solves again.
 TEST(Extremes, DamBreakKeptPreconditionerAtCflHalf) {
   const double H = 2.0;
   long stale = 0, setups = 0, steps = 0;
