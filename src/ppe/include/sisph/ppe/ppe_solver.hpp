@@ -43,7 +43,7 @@ class PpeSolver {
   SolveStats solve(const LinearSystem& sys, std::span<double> x);
   /// solve(), releasing sys's entries (LinearSystem::release_entries) once the matrix holds them,
   /// before the preconditioner's setup: they are a step's largest arrays, and the setup is its
-  /// peak of memory (docs/performance.md, "Memory"). sys keeps its rows and right-hand side
+  /// peak of memory (docs/performance.md, "Peak memory"). sys keeps its rows and right-hand side
   /// (solve_again).
   SolveStats solve_releasing(LinearSystem& sys, std::span<double> x);
   /// Solves again with the operator and preconditioner of the last solve() and a new right-hand
