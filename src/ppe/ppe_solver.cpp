@@ -108,17 +108,16 @@ struct PpeSolver::Impl {
   /// x - beta response, beta making the system compatible, then the mean taken out; copied to
   /// xsol.
   void finish_pinned(double b_row, std::span<double> xsol);
-  bool configured = false;
   std::vector<std::string> scene_options;  ///< options configure() set for this KSP alone
   int solves_since_setup = 0;  ///< solves with the current preconditioner (0: none set up)
   std::uint64_t row_key = 0;   ///< LinearSystem::row_key of the current preconditioner's setup
 
-  /// A new KSP (the options prefix ppe_, configured at the next solve); the last one freed.
+  /// A new KSP (the options prefix ppe_; configure() sets it up for its system); the last one
+  /// freed.
   void renew_ksp() {
     if (ksp) check(KSPDestroy(&ksp), "KSPDestroy");
     check(KSPCreate(comm, &ksp), "KSPCreate");
     check(KSPSetOptionsPrefix(ksp, "ppe_"), "KSPSetOptionsPrefix");
-    configured = false;
   }
 
   ~Impl() {
@@ -177,14 +176,12 @@ struct PpeSolver::Impl {
     scene_options.clear();
     last_symmetric = symmetric;
     last_singular = singular;
-    configured = true;
   }
 };
 
 PpeSolver::PpeSolver(MPI_Comm comm, const PpeParams& params) : impl_(std::make_unique<Impl>()) {
   impl_->comm = comm;
   impl_->params = params;
-  impl_->renew_ksp();
 }
 
 PpeSolver::~PpeSolver() = default;
@@ -424,12 +421,12 @@ SolveStats PpeSolver::solve(const LinearSystem& sys, std::span<double> xsol,
   // Collective decision: a rank whose own row count did not change must still take part.
   int changed = (m.n_local != n || m.n_global != N) ? 1 : 0, any_changed = 0;
   MPI_Allreduce(&changed, &any_changed, 1, MPI_INT, MPI_MAX, m.comm);
-  if (any_changed || m.last_symmetric != sys.symmetric || m.last_singular != singular)
-    m.configured = false;  // (below: the preconditioner is then set up anew)
   // A hierarchy is only reused for the rows it was built on (the same unknowns in the same order
-  // on every rank; a stale hierarchy on shifted rows stalls the Krylov method). Collective, so
-  // every rank decides the same.
-  bool rebuild = !m.configured || m.solves_since_setup == 0 ||
+  // on every rank; a stale hierarchy on shifted rows stalls the Krylov method), and a system of
+  // another size or kind needs a solver configured for it. Collective, so every rank decides the
+  // same.
+  bool rebuild = any_changed || m.last_symmetric != sys.symmetric || m.last_singular != singular ||
+                 m.solves_since_setup == 0 ||
                  m.solves_since_setup >= std::max(1, m.params.amg_reuse_steps);
   if (!rebuild) {
     int other_rows = sys.row_key != m.row_key ? 1 : 0, any_other = 0;
@@ -478,7 +475,7 @@ SolveStats PpeSolver::solve(const LinearSystem& sys, std::span<double> xsol,
   double t1 = MPI_Wtime();
   st.assembly_seconds = t1 - t0;
 
-  if (!m.configured) m.configure(sys.symmetric, singular);
+  if (rebuild) m.configure(sys.symmetric, singular);
   m.set_up(rebuild, sys.row_key, st, t1);
 
   if (!pinned) {

@@ -43,13 +43,12 @@ struct LinearSystem {
   /// by entry would leave up to twice the room (the entries are the largest arrays of a step:
   /// 16 bytes each, about 70 a fluid row in 3D) and hold the old and new arrays at once.
   void clear_for(std::size_t rows, std::size_t entries) {
-    clear();
     fit(offsets, rows + 1);
     fit(cols, entries);
     fit(vals, entries);
     fit(rhs, rows);
     fit(poisson_row, rows);
-    offsets.assign(1, 0);
+    clear();
   }
   /// Frees the entries (cols and vals), keeping the rows, their right-hand sides and
   /// local_rows(): once a solver holds the matrix (PpeSolver::solve_releasing).
