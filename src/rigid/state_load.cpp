@@ -38,8 +38,8 @@ int advance_bodies(std::span<RigidBody<D>> bodies, std::span<const double> held,
   int steps = 0;
   while (done < dt) {
     const double left = dt - done;
-    double h = extra->substep(std::span<const RigidBody<D>>(bodies.data(), bodies.size()),
-                              t + done, left);
+    double h =
+        extra->substep(std::span<const RigidBody<D>>(bodies.data(), bodies.size()), t + done, left);
     h = std::clamp(h, 0.0, left);
     // The last sub-step takes what is left once it is within a part in 1e9 of the step.
     if (h <= 0.0 || left - h < 1e-9 * dt) h = left;

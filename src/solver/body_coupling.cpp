@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "sisph/core/error.hpp"
 #include "sisph/solver/setup.hpp"
@@ -333,6 +334,50 @@ void BodyCoupling<D>::unpack(const std::vector<double>& state) {
   }
   trial_ = bodies_;
 }
+
+template <int D>
+std::vector<std::string> body_csv_columns() {
+  std::vector<std::string> cols{"time", "body"};
+  const char* axes[] = {"x", "y", "z"};
+  for (int c = 0; c < D; ++c) cols.push_back(axes[c]);
+  for (const char* c : {"qw", "qx", "qy", "qz", "angle_deg"}) cols.push_back(c);
+  for (int c = 0; c < D; ++c) cols.push_back(std::string("v") + axes[c]);
+  for (int c = 3 - rigid::rotation_dofs<D>; c < 3; ++c) cols.push_back(std::string("w") + axes[c]);
+  for (int c = 0; c < D; ++c) cols.push_back(std::string("f") + axes[c]);
+  for (int c = 3 - rigid::rotation_dofs<D>; c < 3; ++c) cols.push_back(std::string("t") + axes[c]);
+  cols.push_back("iterations");
+  return cols;
+}
+
+template <int D>
+std::vector<double> body_csv_row(const BodyCoupling<D>& coupling, std::size_t b, double t) {
+  const auto& body = coupling.body(b);
+  const auto& s = body.state();
+  std::vector<double> r{t, static_cast<double>(b)};
+  for (int c = 0; c < D; ++c) r.push_back(s.position[c]);
+  if constexpr (D == 2) {
+    for (double c : {std::cos(0.5 * s.orientation), 0.0, 0.0, std::sin(0.5 * s.orientation)})
+      r.push_back(c);
+  } else {
+    for (double c : {s.orientation.w(), s.orientation.x(), s.orientation.y(), s.orientation.z()})
+      r.push_back(c);
+  }
+  r.push_back(coupling.flume_angle(b) * 180.0 / std::numbers::pi);
+  for (int c = 0; c < D; ++c) r.push_back(s.velocity[c]);
+  if constexpr (D == 2) {
+    r.push_back(body.angular_velocity());
+  } else {
+    for (int c = 0; c < 3; ++c) r.push_back(body.angular_velocity()[c]);
+  }
+  for (double v : coupling.hydrodynamic_load(b)) r.push_back(v);
+  r.push_back(coupling.last_iterations());
+  return r;
+}
+
+template std::vector<std::string> body_csv_columns<2>();
+template std::vector<std::string> body_csv_columns<3>();
+template std::vector<double> body_csv_row(const BodyCoupling<2>&, std::size_t, double);
+template std::vector<double> body_csv_row(const BodyCoupling<3>&, std::size_t, double);
 
 template class BodyCoupling<2>;
 template class BodyCoupling<3>;

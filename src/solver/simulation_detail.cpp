@@ -4,6 +4,8 @@
 
 #include <atomic>
 #include <csignal>
+#include <map>
+#include <string>
 
 #include "sisph/solver/simulation.hpp"
 
@@ -36,6 +38,15 @@ StepEvents::StepEvents() {
 const StepEvents& step_events() {
   static const StepEvents e;
   return e;
+}
+
+PetscLogEvent step_event(const char* name) {
+  static std::map<std::string, PetscLogEvent> events;
+  static PetscClassId cls = 0;
+  if (cls == 0) PetscClassIdRegister("sisph stage", &cls);
+  auto [it, fresh] = events.try_emplace(name, 0);
+  if (fresh) PetscLogEventRegister(name, cls, &it->second);
+  return it->second;
 }
 
 double peak_rss_bytes() {

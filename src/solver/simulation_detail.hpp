@@ -38,6 +38,8 @@ struct StepEvents {
   StepEvents();
 };
 const StepEvents& step_events();
+/// The PETSc log event of a stage of the step, registered at its first use under `name`.
+PetscLogEvent step_event(const char* name);
 
 /// `git describe --always --dirty` of the source tree the binary was built from (generated at
 /// build time by cmake/GitCommit.cmake; "unknown" outside a git checkout).

@@ -14,6 +14,7 @@
 #include <mpi.h>
 
 #include <span>
+#include <string>
 #include <vector>
 
 #include "sisph/boundary/virtual_markers.hpp"
@@ -106,5 +107,14 @@ class BodyCoupling {
   int last_iterations_ = 0, max_iterations_seen_ = 0;
   long unconverged_steps_ = 0;
 };
+
+/// Header of bodies.csv: time, body index, centre of mass, quaternion (w, x, y, z; 2D: about
+/// z), flume angle in degrees, velocity, angular velocity (2D: about z), hydrodynamic force and
+/// torque about the centre of mass, coupling iterations of the step.
+template <int D>
+std::vector<std::string> body_csv_columns();
+/// Body b's row of bodies.csv at time t.
+template <int D>
+std::vector<double> body_csv_row(const BodyCoupling<D>& coupling, std::size_t b, double t);
 
 }  // namespace sisph

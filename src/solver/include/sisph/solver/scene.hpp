@@ -42,7 +42,8 @@ struct TimeParams {
 
 /// The stabilised PPE of Asai et al. (2012) and free-surface detection.
 struct PressureParams {
-  double alpha = 0.01;  ///< relaxation coefficient of the density-deviation source term, in [0, 2/3]
+  double alpha =
+      0.01;  ///< relaxation coefficient of the density-deviation source term, in [0, 2/3]
   /// A particle is on the free surface when its kernel-sum number density is below
   /// threshold * n0 and its position divergence is below `free_surface_divergence`.
   double free_surface_threshold = 0.95;

@@ -22,10 +22,12 @@ struct RunOptions {
   bool progress = true;           ///< print progress lines (rank 0)
 };
 
-/// Wall seconds spent in each phase of the step (this rank).
+/// Wall seconds spent in each phase of the step (this rank): the stages of the step
+/// (docs/architecture.md) and the outputs between steps.
 struct PhaseTimes {
-  double neighbours = 0, halo = 0, predictor = 0, ppe_assembly = 0, ppe_setup = 0, ppe_solve = 0,
-         corrector = 0, bodies = 0, probes = 0, output = 0;
+  double neighbours = 0, halo = 0, predictor = 0, free_surface = 0, wall_rows = 0, ppe_rows = 0,
+         films = 0, ppe_assembly = 0, ppe_setup = 0, ppe_solve = 0, corrector = 0, shifting = 0,
+         bodies = 0, guards = 0, probes = 0, output = 0;
 };
 
 /// Fluid particles found where they must never be, counted after every step (all ranks).

@@ -1,0 +1,253 @@
+#include "recorder.hpp"
+
+#include <cstdio>
+
+#include "sisph/io/checkpoint.hpp"
+
+namespace sisph {
+
+template <int D>
+std::vector<double> Recorder<D>::probe_values() {
+  auto& r = run_;
+  const auto& P = r.P;
+  detail::PhaseTimer timer(r.times.probes, detail::step_events().probes);
+  std::vector<double> vals;
+  for (const auto& pr : r.scene.probes) {
+    switch (pr.type) {
+      case ProbeSpec::Type::Pressure:
+      case ProbeSpec::Type::Velocity: {
+        // Shepard average of the fluid around the point.
+        const Vec<D> at = to_vec<D>(pr.at);
+        const bool vel = pr.type == ProbeSpec::Type::Velocity;
+        std::array<double, 2> loc{0, 0}, glob{0, 0};
+        with_kernel<D>(r.kernel, [&](const auto& k) {
+          for (std::size_t i = 0; i < P.n_owned; ++i) {
+            if (P.kind[i] != Kind::Fluid) continue;
+            const double w = k.w((P.x[i] - at).norm());
+            loc[0] += w * (vel ? P.v[i][pr.component] : P.p[i]);
+            loc[1] += w;
+          }
+        });
+        MPI_Allreduce(loc.data(), glob.data(), 2, MPI_DOUBLE, MPI_SUM, r.comm);
+        vals.push_back(glob[1] > 0.0 ? glob[0] / glob[1] : 0.0);
+        break;
+      }
+      case ProbeSpec::Type::Front: {
+        double xmax = -1e300;
+        for (std::size_t i = 0; i < P.n_owned; ++i)
+          if (P.kind[i] == Kind::Fluid) xmax = std::max(xmax, P.x[i][0]);
+        vals.push_back(all_max(r.comm, xmax) + 0.5 * r.c.d0 - pr.origin);
+        break;
+      }
+      case ProbeSpec::Type::Height: {
+        double top = -1e300;
+        for (std::size_t i = 0; i < P.n_owned; ++i)
+          if (P.kind[i] == Kind::Fluid && std::abs(P.x[i][0] - pr.x) < r.c.d0)
+            top = std::max(top, P.x[i][D - 1]);
+        top = all_max(r.comm, top);
+        vals.push_back(top > -1e299 ? top + 0.5 * r.c.d0 : 0.0);
+        break;
+      }
+    }
+  }
+  return vals;
+}
+
+template <int D>
+void Recorder<D>::write_particles() {
+  auto& r = run_;
+  const auto& P = r.P;
+  if (r.options.out_dir.empty() || !r.scene.output.particles) return;
+  detail::PhaseTimer timer(r.times.output, detail::step_events().output);
+  if (!writer_) writer_ = std::make_unique<ParticleWriter>(r.comm, r.options.out_dir, D);
+  const std::size_t n = P.n_owned;
+  std::vector<double> pos(n * D), vel(n * D);
+  std::vector<std::int32_t> kind(n), fs(n), rk(n, r.rank);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int a = 0; a < D; ++a) {
+      pos[i * D + a] = P.x[i][a];
+      vel[i * D + a] = P.v[i][a];
+    }
+    kind[i] = static_cast<std::int32_t>(P.kind[i]);
+    fs[i] = i < r.surface.size() ? r.surface[i] : 0;
+  }
+  std::vector<OutputField> f;
+  f.push_back({"velocity", D, std::span<const double>(vel)});
+  f.push_back({"pressure", 1, std::span<const double>(P.p.data(), n)});
+  f.push_back({"kind", 1, std::span<const std::int32_t>(kind)});
+  f.push_back({"free_surface", 1, std::span<const std::int32_t>(fs)});
+  f.push_back({"rank", 1, std::span<const std::int32_t>(rk)});
+  f.push_back({"id", 1, std::span<const std::int64_t>(P.gid.data(), n)});
+  writer_->write(r.t, r.nstep, pos, f);
+  last_output_step_ = r.nstep;
+}
+
+template <int D>
+std::vector<std::string> Recorder<D>::probe_columns() const {
+  std::vector<std::string> cols{"time"};
+  for (const auto& pr : run_.scene.probes) cols.push_back(pr.name);
+  return cols;
+}
+
+template <int D>
+void Recorder<D>::record() {
+  auto& r = run_;
+  const auto vals = probe_values();
+  if (r.options.out_dir.empty() || r.rank != 0) return;
+  if (!probes_csv_.is_open())
+    probes_csv_ = CsvWriter(r.options.out_dir / "probes.csv", probe_columns());
+  std::vector<double> row{r.t};
+  row.insert(row.end(), vals.begin(), vals.end());
+  probes_csv_.row(row);
+  if (r.coupling.size() == 0) return;
+  if (!bodies_csv_.is_open())
+    bodies_csv_ = CsvWriter(r.options.out_dir / "bodies.csv", body_csv_columns<D>());
+  for (std::size_t b = 0; b < r.coupling.size(); ++b)
+    bodies_csv_.row(body_csv_row(r.coupling, b, r.t));
+}
+
+template <int D>
+void Recorder<D>::progress_line() {
+  const auto& r = run_;
+  if (!r.options.progress || r.rank != 0) return;
+  const double elapsed = MPI_Wtime() - r.wall_start;
+  const double eta = r.t > 0.0 ? elapsed * (r.scene.time.end - r.t) / r.t : 0.0;
+  const auto& its = r.ppe_counters.iterations;
+  std::printf("step %6ld  t %.5f s  dt %.3e s  PPE its %3d  elapsed %.1f s  ETA %.1f s\n", r.nstep,
+              r.t, r.dt, its.empty() ? 0 : its.back(), elapsed, eta);
+  std::fflush(stdout);
+}
+
+template <int D>
+void Recorder<D>::start() {
+  if (!restarted_from_.empty()) return;
+  record();
+  write_particles();
+  next_output_ = run_.scene.output.interval;
+  next_checkpoint_ = run_.scene.output.checkpoint_interval;
+}
+
+template <int D>
+void Recorder<D>::after_step() {
+  const auto& r = run_;
+  const double eps = 1e-9 * r.scene.time.end;
+  record();
+  if (r.nstep % r.scene.output.progress_every == 0) progress_line();
+  if (r.scene.output.interval > 0.0 && r.t >= next_output_ - eps) {
+    write_particles();
+    while (next_output_ <= r.t + eps) next_output_ += r.scene.output.interval;
+  }
+  checkpoint_if_due(eps);
+}
+
+template <int D>
+void Recorder<D>::finish() {
+  if (last_output_step_ != run_.nstep) write_particles();
+  progress_line();
+  write_summary();
+}
+
+template <int D>
+void Recorder<D>::checkpoint_if_due(double eps) {
+  const auto& r = run_;
+  const int asked = all_max(r.comm, detail::take_checkpoint_request() ? 1 : 0);
+  const double every = r.scene.output.checkpoint_interval;
+  const bool due = every > 0.0 && r.t >= next_checkpoint_ - eps;
+  if (due)
+    while (next_checkpoint_ <= r.t + eps) next_checkpoint_ += every;
+  if ((asked == 0 && !due) || r.options.out_dir.empty()) return;
+  const auto file = r.options.out_dir / "checkpoint.h5";
+  save_checkpoint(file, asked != 0 ? "signal" : "interval");
+  if (r.rank == 0 && r.options.progress)
+    std::printf("checkpoint at step %ld, t = %.6g s: %s\n", r.nstep, r.t, file.c_str());
+}
+
+template <int D>
+void Recorder<D>::save_checkpoint(const std::filesystem::path& file, const std::string& reason) {
+  auto& r = run_;
+  detail::PhaseTimer timer(r.times.output, detail::step_events().output);
+  CheckpointHeader hd;
+  hd.scene = r.scene.name;
+  hd.dimension = D;
+  hd.ranks = r.nranks;
+  hd.time = r.t;
+  hd.step = r.nstep;
+  hd.dt = r.dt;
+  hd.next_output = next_output_;
+  hd.next_checkpoint = next_checkpoint_;
+  hd.last_output_step = last_output_step_;
+  hd.outputs_written = writer_ ? writer_->outputs_written() : 0;
+  hd.repartitions = r.domain.repartition_count();
+  hd.reason = reason;
+  sisph::write_checkpoint<D>(r.comm, file, hd, r.P, r.domain.partition_state(),
+                             r.ppe_counters.iterations, r.coupling.pack());
+  // A restart migrates at its first step and sets its preconditioner up anew (neither the
+  // deferred migration nor a kept AMG hierarchy is in the file): so does this run, and the
+  // two continue bit for bit with pressure.amg_reuse_steps > 1 too.
+  if (on_checkpoint) on_checkpoint();
+}
+
+template <int D>
+void Recorder<D>::write_failed_state(const std::string& why) {
+  const auto& r = run_;
+  if (r.options.out_dir.empty()) return;
+  const auto file = r.options.out_dir / "failed_state.h5";
+  try {
+    save_checkpoint(file, "failure: " + why);
+    if (r.rank == 0) std::fprintf(stderr, "sisph: the failing state is in %s\n", file.c_str());
+  } catch (const std::exception& e) {
+    if (r.rank == 0)
+      std::fprintf(stderr, "sisph: could not write the failing state: %s\n", e.what());
+  }
+}
+
+template <int D>
+void Recorder<D>::restore(const std::filesystem::path& file) {
+  auto& r = run_;
+  CheckpointState<D> st = read_checkpoint<D>(r.comm, file);
+  const CheckpointHeader& hd = st.header;
+  if (hd.scene != r.scene.name)
+    throw InputError("checkpoint " + file.string() + " belongs to scene '" + hd.scene +
+                     "', not to '" + r.scene.name + "'");
+  r.P = std::move(st.particles);
+  if (st.same_rank_count)
+    r.domain.restore_partition_state(st.partition, static_cast<int>(hd.repartitions));
+  r.t = hd.time;
+  r.nstep = static_cast<long>(hd.step);
+  r.dt = hd.dt;
+  // The checkpoint's schedule goes on, unless this run asks for a shorter interval (or the
+  // written run had none): its outputs then start one interval after the restart.
+  const auto resume = [&](double next, double interval) {
+    return interval > 0.0 && (next <= r.t || next > r.t + interval) ? r.t + interval : next;
+  };
+  next_output_ = resume(hd.next_output, r.scene.output.interval);
+  next_checkpoint_ = resume(hd.next_checkpoint, r.scene.output.checkpoint_interval);
+  last_output_step_ = static_cast<long>(hd.last_output_step);
+  r.ppe_counters.iterations = std::move(st.ppe_iterations);
+  r.coupling.unpack(st.body_state);
+  restarted_from_ = file;
+  if (r.options.out_dir.empty()) return;
+  // The run's own folder holds its earlier outputs: continue them; another folder starts anew.
+  const auto outputs = static_cast<int>(hd.outputs_written);
+  int continues = 0;
+  if (r.rank == 0) {
+    std::error_code ec;
+    continues = outputs > 0 && std::filesystem::exists(
+                                   r.options.out_dir / particle_file_name(outputs - 1), ec)
+                    ? 1
+                    : 0;
+  }
+  MPI_Bcast(&continues, 1, MPI_INT, 0, r.comm);
+  if (r.scene.output.particles) {
+    writer_ = std::make_unique<ParticleWriter>(r.comm, r.options.out_dir, D);
+    if (continues != 0) writer_->resume(outputs);
+  }
+  std::error_code ec;
+  if (r.rank == 0 && std::filesystem::exists(r.options.out_dir / "probes.csv", ec))
+    probes_csv_ = CsvWriter::resume(r.options.out_dir / "probes.csv", probe_columns(), r.t);
+}
+
+template class Recorder<2>;
+template class Recorder<3>;
+
+}  // namespace sisph

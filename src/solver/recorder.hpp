@@ -1,0 +1,58 @@
+// Private to the solver module: what a run writes — probes.csv and bodies.csv every step,
+// particle files on their interval, progress lines, summary.json at the end, checkpoints (on
+// their interval, on SIGUSR1, the failing state) — and the restart from a checkpoint.
+#pragma once
+
+#include <functional>
+
+#include "run_state.hpp"
+#include "sisph/io/csv_writer.hpp"
+#include "sisph/io/particle_writer.hpp"
+
+namespace sisph {
+
+template <int D>
+class Recorder {
+ public:
+  explicit Recorder(RunState<D>& run) : run_(run) {}
+
+  /// Probe values now, in the scene's probe order (collective).
+  std::vector<double> probe_values();
+  /// The outputs of a fresh start: the initial probes and particles; the schedules begin.
+  void start();
+  /// After each step: probes, progress, particles and checkpoints when due. Collective.
+  void after_step();
+  /// At the end: the final particles (unless just written), progress, summary.json.
+  void finish();
+  void write_summary();
+  /// The complete state to `file` (io/checkpoint.hpp). Collective.
+  void save_checkpoint(const std::filesystem::path& file, const std::string& reason);
+  /// failed_state.h5 for a stopped run (never the checkpoint itself); a failure to write it is
+  /// reported and does not hide the stop.
+  void write_failed_state(const std::string& why);
+  /// Replaces the particle generation of a fresh start: the particles, clocks, schedules, PPE
+  /// counts and bodies of the checkpoint and (at the same rank count) its partition; output
+  /// files continue when the output folder is the run's own. Returns the checkpoint's
+  /// ppe_iterations.
+  void restore(const std::filesystem::path& file);
+
+  /// Called when a checkpoint was written: the run's deferred migration and kept preconditioner
+  /// must start anew, as a restart's do (Simulation::Impl sets it).
+  std::function<void()> on_checkpoint;
+
+ private:
+  void record();
+  void write_particles();
+  void progress_line();
+  void checkpoint_if_due(double eps);
+  [[nodiscard]] std::vector<std::string> probe_columns() const;
+
+  RunState<D>& run_;
+  std::unique_ptr<ParticleWriter> writer_;
+  CsvWriter probes_csv_, bodies_csv_;
+  double next_output_ = 0.0, next_checkpoint_ = 0.0;
+  long last_output_step_ = -1;
+  std::filesystem::path restarted_from_;
+};
+
+}  // namespace sisph

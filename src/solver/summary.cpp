@@ -1,0 +1,90 @@
+// summary.json: what a run did, how long each phase of its step took, and where it came from.
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "recorder.hpp"
+
+#ifndef SISPH_VERSION
+#define SISPH_VERSION "unknown"
+#endif
+
+namespace sisph {
+
+template <int D>
+void Recorder<D>::write_summary() {
+  const auto& r = run_;
+  const ParticleCounts c = count_particles<D>(r.comm, r.P);
+  const double wall = MPI_Wtime() - r.wall_start;
+  const double rss = detail::peak_rss_bytes();
+  const double rss_max = all_max(r.comm, rss), rss_sum = all_sum(r.comm, rss);
+  nlohmann::json ph;
+  const auto& tm = r.times;
+  for (const auto& [name, seconds] :
+       std::initializer_list<std::pair<const char*, double>>{{"neighbours", tm.neighbours},
+                                                             {"halo_and_migration", tm.halo},
+                                                             {"predictor", tm.predictor},
+                                                             {"free_surface", tm.free_surface},
+                                                             {"wall_rows", tm.wall_rows},
+                                                             {"ppe_rows", tm.ppe_rows},
+                                                             {"films", tm.films},
+                                                             {"ppe_assembly", tm.ppe_assembly},
+                                                             {"ppe_setup", tm.ppe_setup},
+                                                             {"ppe_solve", tm.ppe_solve},
+                                                             {"corrector", tm.corrector},
+                                                             {"shifting", tm.shifting},
+                                                             {"bodies", tm.bodies},
+                                                             {"guards", tm.guards},
+                                                             {"probes", tm.probes},
+                                                             {"output", tm.output}})
+    ph[name] = all_max(r.comm, seconds);
+  if (r.rank != 0 || r.options.out_dir.empty()) return;
+  const auto& its = r.ppe_counters.iterations;
+  double mean_its = 0.0;
+  int max_its = 0;
+  for (int i : its) {
+    mean_its += i;
+    max_its = std::max(max_its, i);
+  }
+  if (!its.empty()) mean_its /= static_cast<double>(its.size());
+  nlohmann::json j;
+  j["scene"] = r.scene.name;
+  j["dimension"] = D;
+  j["ranks"] = r.nranks;
+  j["steps"] = r.nstep;
+  j["simulated_time"] = r.t;
+  j["wall_time"] = wall;
+  j["particles"] = {{"fluid", c.fluid}, {"wall", c.wall}, {"body", c.body}, {"total", c.total()}};
+  const auto& ic = r.initial_counts;
+  j["initial_particles"] = {{"fluid", ic.fluid}, {"wall", ic.wall}, {"body", ic.body}};
+  j["seconds_per_phase"] = ph;
+  j["ppe"] = {{"iterations_mean", mean_its},
+              {"iterations_max", max_its},
+              {"preconditioner_setups", r.ppe_counters.setups},
+              {"stale_preconditioners", r.ppe_counters.stale},
+              {"solver", r.ppe_counters.description}};
+  j["peak_memory_bytes"] = {{"max_per_rank", rss_max},
+                            {"total", rss_sum},
+                            {"per_particle", rss_sum / std::max<double>(1.0, c.total())}};
+  j["repartitions"] = r.domain.repartition_count();
+  const auto& bc = r.boundary_counts;
+  j["boundary"] = {{"fluid_in_walls_max", bc.fluid_in_walls_max},
+                   {"steps_with_fluid_in_walls", bc.steps_with_fluid_in_walls},
+                   {"fluid_outside_domain_max", bc.fluid_outside_domain_max},
+                   {"markers_in_solid_max", bc.markers_in_solid_max}};
+  j["cfl_violations"] = {{"steps", r.cfl_violations}, {"worst_dt_over_limit", r.cfl_worst_ratio}};
+  if (r.coupling.size() > 0)
+    j["bodies"] = {{"count", r.coupling.size()},
+                   {"coupling_iterations_max", r.coupling.max_iterations_seen()},
+                   {"unconverged_steps", r.coupling.unconverged_steps()}};
+  if (!restarted_from_.empty()) j["restarted_from"] = restarted_from_.string();
+  j["provenance"] = {{"version", SISPH_VERSION},
+                     {"git_commit", detail::git_commit()},
+                     {"command_line", r.options.command_line},
+                     {"petsc_options", petsc_options_in_effect()}};
+  std::ofstream(r.options.out_dir / "summary.json") << j.dump(2) << "\n";
+}
+
+template void Recorder<2>::write_summary();
+template void Recorder<3>::write_summary();
+
+}  // namespace sisph
