@@ -51,6 +51,7 @@ include(cmake/SisphModule.cmake)
 add_subdirectory(src)
 add_subdirectory(apps)
 if(SISPH_FUZZ)
+  # The loader alone: sisph::config links scene, core and yaml-cpp, no PETSc, HDF5 or Zoltan.
   add_executable(fuzz_scene tests/fuzz/fuzz_scene.cpp)
   target_link_libraries(fuzz_scene PRIVATE sisph::config sisph_warnings)
   target_link_options(fuzz_scene PRIVATE -fsanitize=fuzzer)

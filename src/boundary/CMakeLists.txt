@@ -1,1 +1,1 @@
-sisph_module(boundary DEPENDS sisph::sph)
+sisph_module(boundary DEPENDS sisph::sph sisph::scene)

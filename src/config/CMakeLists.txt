@@ -1,1 +1,1 @@
-sisph_module(config SOURCES scene_loader.cpp DEPENDS sisph::solver PRIVATE_DEPENDS yaml-cpp)
+sisph_module(config SOURCES scene_loader.cpp DEPENDS sisph::scene sisph::core PRIVATE_DEPENDS yaml-cpp)

@@ -1,1 +1,1 @@
-sisph_module(sph DEPENDS sisph::neighbours)
+sisph_module(sph DEPENDS sisph::neighbours sisph::scene)

@@ -21,11 +21,10 @@
 #include "sisph/boundary/wall_geometry.hpp"
 #include "sisph/core/particles.hpp"
 #include "sisph/neighbours/neighbour_list.hpp"
+#include "sisph/scene/marker_interpolation.hpp"
 #include "sisph/sph/operators.hpp"
 
 namespace sisph {
-
-enum class MarkerInterpolation { Linear, Shepard };
 
 /// Markers of the owned particles (rows [0, n_owned)); fluid rows are empty.
 template <int D>

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "sisph/solver/scene.hpp"
+#include "sisph/scene/scene.hpp"
 
 namespace sisph {
 

@@ -11,8 +11,8 @@
 
 #include "sisph/core/box.hpp"
 #include "sisph/core/particles.hpp"
-#include "sisph/domain/domain_params.hpp"
 #include "sisph/domain/halo.hpp"
+#include "sisph/scene/domain_params.hpp"
 
 namespace sisph {
 

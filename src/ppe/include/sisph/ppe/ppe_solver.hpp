@@ -11,7 +11,7 @@
 #include <string>
 
 #include "sisph/ppe/linear_system.hpp"
-#include "sisph/ppe/ppe_params.hpp"
+#include "sisph/scene/ppe_params.hpp"
 
 namespace sisph {
 

@@ -20,7 +20,7 @@
 #include "sisph/core/particles.hpp"
 #include "sisph/rigid/angle.hpp"
 #include "sisph/rigid/body.hpp"
-#include "sisph/solver/scene.hpp"
+#include "sisph/scene/scene.hpp"
 
 namespace sisph {
 

@@ -11,7 +11,7 @@
 #include "sisph/core/particles.hpp"
 #include "sisph/rigid/body.hpp"
 #include "sisph/rigid/shape.hpp"
-#include "sisph/solver/scene.hpp"
+#include "sisph/scene/scene.hpp"
 
 namespace sisph {
 

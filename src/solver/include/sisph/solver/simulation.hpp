@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "sisph/core/particles.hpp"
+#include "sisph/scene/scene.hpp"
 #include "sisph/solver/body_coupling.hpp"
-#include "sisph/solver/scene.hpp"
 #include "sisph/solver/setup.hpp"
 
 namespace sisph {

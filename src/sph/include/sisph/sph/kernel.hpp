@@ -7,9 +7,9 @@
 #include <stdexcept>
 #include <variant>
 
-namespace sisph {
+#include "sisph/scene/kernel_type.hpp"
 
-enum class KernelType { WendlandC2, CubicSpline };
+namespace sisph {
 
 /// Wendland C2, q = r/h in [0, 2]: W = a_D (1 - q/2)^4 (2q + 1).
 /// a_2 = 7 / (4 pi h^2), a_3 = 21 / (16 pi h^3).

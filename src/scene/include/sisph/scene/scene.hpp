@@ -6,11 +6,11 @@
 #include <string>
 #include <vector>
 
-#include "sisph/boundary/virtual_markers.hpp"
-#include "sisph/boundary/wall_motion.hpp"
-#include "sisph/domain/domain_params.hpp"
-#include "sisph/ppe/ppe_params.hpp"
-#include "sisph/sph/kernel.hpp"
+#include "sisph/scene/domain_params.hpp"
+#include "sisph/scene/kernel_type.hpp"
+#include "sisph/scene/marker_interpolation.hpp"
+#include "sisph/scene/ppe_params.hpp"
+#include "sisph/scene/wall_motion.hpp"
 
 namespace sisph {
 
