@@ -21,7 +21,7 @@ enum class Turbulence { None, Smagorinsky };
 struct FluidParams {
   double density = 1000.0;        ///< rho0 [kg/m^3]
   double viscosity = 1.0e-6;      ///< kinematic viscosity nu [m^2/s]
-  Vec3 gravity{0.0, -9.81, 0.0};  ///< [m/s^2]
+  Vec3 gravity{0.0, -9.81, 0.0};  ///< [m/s^2]; in 3D the loader's default is -9.81 along z
   Turbulence turbulence = Turbulence::None;
   double smagorinsky_coefficient = 0.12;  ///< Cs of nu_t = (Cs d0)^2 |S|
 };
@@ -69,6 +69,8 @@ struct ShiftingParams {
   /// C: 0.1 by default with fixed scaling (above 0.25 the shift itself is unstable), 2 with
   /// velocity scaling.
   double coefficient = 0.1;
+  /// C's default with velocity scaling.
+  static constexpr double kVelocityCoefficient = 2.0;
 };
 
 struct OutputParams {
