@@ -6,7 +6,7 @@
 namespace sisph::config {
 namespace {
 
-/// A wall's prescribed motion (boundary/wall_motion.hpp); the free fall defaults to |g| against
+/// A wall's prescribed motion (scene/wall_motion.hpp); the free fall defaults to |g| against
 /// gravity.
 WallMotion read_motion(const Reader& r, const MapView& wall, const Scene& s) {
   WallMotion mo;

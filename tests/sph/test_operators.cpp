@@ -228,7 +228,7 @@ TEST(Operators, ShiftingScalesWithEachRowsCoefficient) {
 }
 
 // The shift as an iteration x <- x + dr(x) on a lattice with a tiny random perturbation (the
-// outer rows held fixed, as walls would): at the default C = 0.1 (solver/scene.hpp) the
+// outer rows held fixed, as walls would): at the default C = 0.1 (scene/scene.hpp) the
 // perturbation decays; at C = 0.5, the default until it was measured, it overshoots and grows
 // (docs/method.md, step 10).
 TEST(Operators, ShiftingIteratedOnAPerturbedLatticeDecaysAtTheDefaultCoefficient) {
