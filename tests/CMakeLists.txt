@@ -1,10 +1,10 @@
 # One folder of tests per module; each folder registers its tests with sisph_test().
 # The sanitizer build runs only the unit and MPI tiers (scripts/test.sh), so it does not build the
-# validation executables. docs has no library: its test is a script over README.md and docs/.
-foreach(dir core neighbours sph boundary ppe domain io rigid solver config validation docs)
+# validation executables. docs and structure have no library: their tests are scripts over the tree.
+foreach(dir core neighbours sph boundary ppe domain io rigid solver config validation docs structure)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt AND TARGET sisph_${dir} OR
      (dir STREQUAL "validation" AND NOT SISPH_SANITIZE AND TARGET sisph_config AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt) OR
-     (dir STREQUAL "docs" AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt))
+     ((dir STREQUAL "docs" OR dir STREQUAL "structure") AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt))
     add_subdirectory(${dir})
   endif()
 endforeach()

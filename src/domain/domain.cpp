@@ -507,6 +507,30 @@ void Domain<D>::migrate(Particles<D>& particles) {
   m.migrated = true;
 }
 
+namespace {
+
+/// Image shifts: every combination of {0, -L, +L} along the periodic axes; zero first.
+template <int D>
+std::vector<Vec<D>> image_shifts(const std::array<bool, D>& periodic, const Vec<D>& length) {
+  std::vector<Vec<D>> shifts;
+  int combos = 1;
+  for (int k = 0; k < D; ++k) combos *= 3;
+  for (int c = 0; c < combos; ++c) {
+    Vec<D> s = Vec<D>::Zero();
+    bool ok = true;
+    for (int k = 0, code = c; k < D; ++k, code /= 3) {
+      const int digit = code % 3;
+      if (digit == 0) continue;
+      if (!periodic[static_cast<std::size_t>(k)]) ok = false;
+      s[k] = digit == 1 ? -length[k] : length[k];
+    }
+    if (ok) shifts.push_back(s);
+  }
+  return shifts;
+}
+
+}  // namespace
+
 template <int D>
 Halo<D> Domain<D>::build_halo(Particles<D>& particles, const Vec<D>& width) {
   auto& m = *impl_;
@@ -532,21 +556,7 @@ Halo<D> Domain<D>::build_halo(Particles<D>& particles, const Vec<D>& width) {
   // No cuts means no particle anywhere (see migrate()): the halo is empty on every rank.
   if (!m.partitioned) return h;
 
-  // Image shifts: every combination of {0, -L, +L} along the periodic axes; zero first.
-  std::vector<Vec<D>> shifts;
-  int combos = 1;
-  for (int k = 0; k < D; ++k) combos *= 3;
-  for (int c = 0; c < combos; ++c) {
-    Vec<D> s = Vec<D>::Zero();
-    bool ok = true;
-    for (int k = 0, code = c; k < D; ++k, code /= 3) {
-      const int digit = code % 3;
-      if (digit == 0) continue;
-      if (!m.periodic[static_cast<std::size_t>(k)]) ok = false;
-      s[k] = digit == 1 ? -m.length[k] : m.length[k];
-    }
-    if (ok) shifts.push_back(s);
-  }
+  const std::vector<Vec<D>> shifts = image_shifts<D>(m.periodic, m.length);
 
   std::vector<Box<D>> grown(m.sub.size());
   for (std::size_t r = 0; r < m.sub.size(); ++r) grown[r] = m.sub[r].grown(width);

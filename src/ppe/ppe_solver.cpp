@@ -148,6 +148,25 @@ struct PpeSolver::Impl {
 
   /// A new KSP (the options prefix ppe_; configure() sets it up for its system); the last one
   /// freed.
+  /// A singular system that is not symmetric: pin the first Poisson row (the lowest global row
+  /// that is one, the same on every rank). Collective.
+  void choose_pin(const LinearSystem& sys, PetscInt n, PetscInt first) {
+    pin.reset();
+    if (!sys.constant_null_space || sys.symmetric) return;
+    long long mine = std::numeric_limits<long long>::max();
+    for (PetscInt i = 0; i < n; ++i)
+      if (sys.poisson_row[static_cast<std::size_t>(i)]) {
+        mine = first + i;
+        break;
+      }
+    long long lowest = mine;
+    MPI_Allreduce(&mine, &lowest, 1, MPI_LONG_LONG, MPI_MIN, comm);
+    if (lowest != std::numeric_limits<long long>::max()) {
+      pin.row = static_cast<PetscInt>(lowest);
+      pin.owner = pin.row >= first && pin.row < first + n;
+    }
+  }
+
   void renew_ksp() {
     if (ksp) check(KSPDestroy(&ksp), "KSPDestroy");
     check(KSPCreate(comm, &ksp), "KSPCreate");
@@ -468,23 +487,7 @@ SolveStats PpeSolver::solve(const LinearSystem& sys, std::span<double> xsol,
 
   double t0 = MPI_Wtime();
   PetscLogEventBegin(events().assembly, 0, 0, 0, 0);
-  // A singular system that is not symmetric: pin the first Poisson row (the lowest global row
-  // that is one, the same on every rank).
-  m.pin.reset();
-  if (sys.constant_null_space && !sys.symmetric) {
-    long long mine = std::numeric_limits<long long>::max();
-    for (PetscInt i = 0; i < n; ++i)
-      if (sys.poisson_row[static_cast<std::size_t>(i)]) {
-        mine = first + i;
-        break;
-      }
-    long long lowest = mine;
-    MPI_Allreduce(&mine, &lowest, 1, MPI_LONG_LONG, MPI_MIN, m.comm);
-    if (lowest != std::numeric_limits<long long>::max()) {
-      m.pin.row = static_cast<PetscInt>(lowest);
-      m.pin.owner = m.pin.row >= first && m.pin.row < first + n;
-    }
-  }
+  m.choose_pin(sys, n, first);
   const bool pinned = m.pin.row >= 0;
   const bool singular = sys.constant_null_space && !pinned;
 

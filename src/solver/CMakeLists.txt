@@ -1,4 +1,4 @@
-sisph_module(solver SOURCES setup.cpp body_coupling.cpp simulation_detail.cpp simulation_2d.cpp simulation_3d.cpp
+sisph_module(solver SOURCES setup.cpp body_coupling.cpp load_update.cpp simulation_detail.cpp simulation_2d.cpp simulation_3d.cpp
     recorder.cpp summary.cpp stages/plan.cpp stages/predictor.cpp stages/pressure.cpp
     stages/corrector.cpp stages/body_stages.cpp
   DEPENDS sisph::core sisph::scene sisph::domain sisph::boundary sisph::ppe sisph::sph sisph::io

@@ -64,27 +64,16 @@ BodyCoupling<D>::BodyCoupling(const Scene& scene, const Vec<D>& gravity, double 
 template <int D>
 void BodyCoupling<D>::make_trials() {
   trial_ = bodies_;
-  for (std::size_t b = 0; b < bodies_.size(); ++b) {
-    const double* q = load_.data() + b * nq;
-    Vec<D> f;
-    for (int c = 0; c < D; ++c) f[c] = q[c];
-    rigid::AngularVec<D> tq;
-    if constexpr (D == 2) {
-      tq = q[2];
-    } else {
-      tq = Vec<3>(q[3], q[4], q[5]);
-    }
-    trial_[b].step(f, tq, dt_);
-  }
+  substeps_ = rigid::advance_bodies<D>(std::span<rigid::RigidBody<D>>(trial_),
+                                       std::span<const double>(load_), state_load_, t_, dt_);
 }
 
 template <int D>
-void BodyCoupling<D>::begin_step(double dt) {
+void BodyCoupling<D>::begin_step(double t, double dt) {
+  t_ = t;
   dt_ = dt;
   iteration_ = 0;
-  last_residual_.clear();
-  last_g_.clear();
-  omega_ = std::min(omega_, 1.0);
+  update_.begin_step();
   make_trials();
 }
 
@@ -194,56 +183,10 @@ bool BodyCoupling<D>::converged_or_update() {
   }
   // The fixed point y <- g(y) = y + R(y) on the load scaled to accelerations, y = Q scale.
   const std::size_t n = r.size();
-  std::vector<double> g(n);
-  for (std::size_t j = 0; j < n; ++j) g[j] = load_[j] * scale_[j] + r[j];
-  if (!last_residual_.empty()) {
-    // Aitken's dynamic relaxation factor (Irons & Tuck; Kuettler & Wall 2008), for a first
-    // update without secants.
-    double num = 0.0, den = 0.0;
-    std::vector<double> dr(n), dg(n);
-    for (std::size_t j = 0; j < n; ++j) {
-      dr[j] = r[j] - last_residual_[j];
-      dg[j] = g[j] - last_g_[j];
-      num += last_residual_[j] * dr[j];
-      den += dr[j] * dr[j];
-    }
-    if (den > 0.0) {
-      omega_ = std::clamp(-omega_ * num / den, 1e-3, 1.5);
-      secant_r_.push_back(std::move(dr));
-      secant_g_.push_back(std::move(dg));
-      if (secant_r_.size() > 2 * n) {
-        secant_r_.erase(secant_r_.begin());
-        secant_g_.erase(secant_g_.begin());
-      }
-    }
-  }
-  last_residual_ = r;
-  last_g_ = g;
-  std::vector<double> y(n);
-  if (secant_r_.empty()) {
-    for (std::size_t j = 0; j < n; ++j) y[j] = load_[j] * scale_[j] + omega_ * r[j];
-  } else {
-    // Anderson mixing (Walker & Ni 2011; IQN-ILS, Degroote et al. 2009): the combination gamma of
-    // the secants that best cancels R, y = g - dG gamma. The load enters the PPE linearly (the
-    // body's velocity and acceleration at its particles), so on the secants of one step this is
-    // Newton's method, exact after as many secants as unknowns; the columns of earlier steps
-    // approximate the same added-mass response. Least squares by a complete orthogonal
-    // decomposition: a secant that depends on the others (a fixed degree of freedom, an old
-    // column the new ones repeat) drops out.
-    const auto m = static_cast<Eigen::Index>(secant_r_.size());
-    Eigen::MatrixXd dR(static_cast<Eigen::Index>(n), m), dG(static_cast<Eigen::Index>(n), m);
-    for (Eigen::Index c = 0; c < m; ++c)
-      for (std::size_t j = 0; j < n; ++j) {
-        dR(static_cast<Eigen::Index>(j), c) = secant_r_[static_cast<std::size_t>(c)][j];
-        dG(static_cast<Eigen::Index>(j), c) = secant_g_[static_cast<std::size_t>(c)][j];
-      }
-    const Eigen::Map<const Eigen::VectorXd> rv(r.data(), static_cast<Eigen::Index>(n));
-    Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(dR);
-    cod.setThreshold(1e-10);
-    const Eigen::VectorXd gamma = cod.solve(rv);
-    const Eigen::VectorXd step = dG * gamma;
-    for (std::size_t j = 0; j < n; ++j) y[j] = g[j] - step[static_cast<Eigen::Index>(j)];
-  }
+  std::vector<double> y0(n);
+  for (std::size_t j = 0; j < n; ++j) y0[j] = load_[j] * scale_[j];
+  const std::vector<double> y =
+      update_.next(std::span<const double>(y0), std::span<const double>(r));
   for (std::size_t j = 0; j < n; ++j) load_[j] = y[j] / scale_[j];
   make_trials();
   return false;
@@ -252,6 +195,7 @@ bool BodyCoupling<D>::converged_or_update() {
 template <int D>
 void BodyCoupling<D>::end_step(Particles<D>& P) {
   bodies_ = trial_;
+  if (state_load_ != nullptr) state_load_->commit();
   for (std::size_t b = 0; b < bodies_.size(); ++b)
     angle_[b](rigid::flume_angle(bodies_[b].state().orientation));
   for (std::size_t i = 0; i < P.n_owned; ++i) {
@@ -280,26 +224,15 @@ std::vector<double> BodyCoupling<D>::pack() const {
     out.push_back(angle_[b].value());
     out.push_back(angle_[b].last_sample());
   }
-  out.push_back(omega_);
-  // The secants the next step starts from.
-  out.push_back(static_cast<double>(secant_r_.size()));
-  for (std::size_t c = 0; c < secant_r_.size(); ++c) {
-    out.insert(out.end(), secant_r_[c].begin(), secant_r_[c].end());
-    out.insert(out.end(), secant_g_[c].begin(), secant_g_[c].end());
-  }
+  update_.pack(out);
   return out;
 }
 
 template <int D>
 void BodyCoupling<D>::unpack(const std::vector<double>& state) {
   constexpr std::size_t per = D + (D == 2 ? 1 : 4) + D + nt + nq + 2;
-  const std::size_t head = per * bodies_.size() + 1, n = load_.size();
-  // The secant count: a whole number of at most 2 per unknown (as converged_or_update keeps).
-  const double count = state.size() > head ? state[head] : -1.0;
-  const bool whole =
-      count >= 0.0 && count <= 2.0 * static_cast<double>(n) && count == std::floor(count);
-  const auto columns = whole ? static_cast<std::size_t>(count) : std::size_t{0};
-  if (!whole || state.size() != head + 1 + 2 * n * columns)
+  const std::size_t head = per * bodies_.size();
+  if (state.size() < head)
     throw InputError("checkpoint: its rigid-body state does not match the scene's bodies");
   const double* s = state.data();
   for (std::size_t b = 0; b < bodies_.size(); ++b) {
@@ -323,15 +256,7 @@ void BodyCoupling<D>::unpack(const std::vector<double>& state) {
     angle_[b].resume(s[0], s[1]);
     s += 2;
   }
-  omega_ = *s++;
-  ++s;  // the number of secants
-  secant_r_.assign(columns, std::vector<double>(n));
-  secant_g_.assign(columns, std::vector<double>(n));
-  for (std::size_t c = 0; c < columns; ++c) {
-    std::copy(s, s + n, secant_r_[c].begin());
-    std::copy(s + n, s + 2 * n, secant_g_[c].begin());
-    s += 2 * n;
-  }
+  update_.unpack(s, state.data() + state.size(), load_.size());
   trial_ = bodies_;
 }
 

@@ -53,3 +53,5 @@ if(TARGET sisph_bench)
                    ${CMAKE_BINARY_DIR}/app_bench)
   set_tests_properties(app_bench PROPERTIES LABELS mpi PROCESSORS 2 TIMEOUT 300)
 endif()
+# The quasi-Newton update of the fluid coupling against a linear added-mass model.
+sisph_test(NAME test_load_update SOURCES test_load_update.cpp LIBS sisph::solver LABELS unit)

@@ -9,7 +9,7 @@ namespace sisph::stages {
 
 template <int D>
 void BodyTrial<D>::run(StepState<D>& s) {
-  s.coupling.begin_step(s.dt);
+  s.coupling.begin_step(s.t, s.dt);
   auto& P = s.P;
   for (std::size_t i = 0; i < P.n_owned; ++i)
     if (P.kind[i] == Kind::Body)

@@ -21,7 +21,9 @@
 #include "sisph/core/particles.hpp"
 #include "sisph/rigid/angle.hpp"
 #include "sisph/rigid/body.hpp"
+#include "sisph/rigid/state_load.hpp"
 #include "sisph/scene/scene.hpp"
+#include "sisph/solver/load_update.hpp"
 
 namespace sisph {
 
@@ -37,9 +39,15 @@ class BodyCoupling {
   [[nodiscard]] bool any_free() const { return any_free_; }
   [[nodiscard]] const rigid::RigidBody<D>& body(std::size_t b) const { return bodies_[b]; }
 
-  /// Starts a step of length dt: every body is advanced on trial by its load guess (the last
-  /// step's converged load).
-  void begin_step(double dt);
+  /// A load that depends on the bodies' state (contact), integrated with them in sub-steps of
+  /// every trial motion (rigid/state_load.hpp); nullptr: none. Not owned.
+  void set_state_load(rigid::StateLoad<D>* load) { state_load_ = load; }
+  /// Sub-steps of the last trial motion (1 without a state load).
+  [[nodiscard]] int last_substeps() const { return substeps_; }
+
+  /// Starts the step [t, t + dt]: every body is advanced on trial by its load guess (the last
+  /// step's converged load), plus the state load where there is one.
+  void begin_step(double t, double dt);
   /// Position of a body particle at the end of the step on trial (the PPE's x*).
   [[nodiscard]] Vec<D> trial_position(std::size_t b, const Vec<D>& xb) const;
   /// Sets the velocity and acceleration of the body particles in `motion` (slip from the scene):
@@ -95,14 +103,10 @@ class BodyCoupling {
   std::vector<double> load_;   ///< Q: the total load guess of each body (force, torque)
   std::vector<double> hydro_;  ///< the last hydrodynamic load of each body
   std::vector<double> scale_;  ///< per component: 1/m, 1/sqrt(I m)
-  double omega_ = 0.5;         ///< Aitken relaxation factor (the first update, no secants yet)
-  std::vector<double> last_residual_;
-  /// The quasi-Newton update (Anderson mixing, IQN-ILS): the scaled load y = Q / scale, the map
-  /// g = y + R, and their differences between consecutive iterates as secant columns, newest
-  /// last, kept over steps (up to 2 per unknown): the fluid's response to the load changes little
-  /// from one step to the next.
-  std::vector<double> last_g_;
-  std::vector<std::vector<double>> secant_r_, secant_g_;
+  LoadUpdate update_;          ///< the quasi-Newton update of the scaled load guess
+  rigid::StateLoad<D>* state_load_ = nullptr;  ///< contact: integrated with the bodies
+  double t_ = 0.0;                             ///< the start of the step
+  int substeps_ = 1;                           ///< of the last trial motion
   int iteration_ = 0;
   int last_iterations_ = 0, max_iterations_seen_ = 0;
   long unconverged_steps_ = 0;
