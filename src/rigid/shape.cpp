@@ -94,6 +94,17 @@ SurfacePoint<D> cylinder_surface(const CylinderShape<D>& cyl, const Vec<D>& p) {
   return s;
 }
 
+/// Nearest point on a sphere (a disc in 2D) of radius r centred at the origin.
+template <int D>
+SurfacePoint<D> sphere_surface(double r, const Vec<D>& p) {
+  SurfacePoint<D> s;
+  const double n = p.norm();
+  s.normal = n > 0.0 ? Vec<D>(p / n) : Vec<D>(Vec<D>::UnitX());
+  s.point = r * s.normal;
+  s.distance = n - r;
+  return s;
+}
+
 template <int D>
 bool union_inside(const BoxUnion<D>& u, const Vec<D>& p) {
   for (const auto& part : u.parts)
@@ -222,6 +233,11 @@ double volume(const Shape<D>& s) {
                    double v = 0.0;
                    for (const auto& p : u.parts) v += std::pow(2.0, D) * p.half.prod();
                    return v;
+                 },
+                 [](const SphereShape<D>& b) {
+                   const double r = b.radius;
+                   return D == 2 ? std::numbers::pi * r * r
+                                 : 4.0 / 3.0 * std::numbers::pi * r * r * r;
                  }},
       s);
 }
@@ -244,6 +260,10 @@ void check_shape(const Shape<D>& s) {
                         [](const BoxUnion<D>& u) {
                           if (u.parts.empty() || u.faces.empty())
                             throw InputError("rigid body: box union not built by make_box_union");
+                        },
+                        [](const SphereShape<D>& b) {
+                          if (!(b.radius > 0.0))
+                            throw InputError("rigid body: sphere radius must be positive");
                         }},
              s);
 }
@@ -285,6 +305,15 @@ MassProperties<D> mass_properties(const Shape<D>& s, Density rho) {
                             const double m = rho.value * std::pow(2.0, D) * p.half.prod();
                             mp.inertia +=
                                 shifted<D>(box_inertia<D>(m, p.half), m, p.offset - mp.com);
+                          }
+                        },
+                        [&](const SphereShape<D>& b) {
+                          const double m = rho.value * volume<D>(s), r2 = b.radius * b.radius;
+                          mp.mass = m;
+                          if constexpr (D == 2) {
+                            mp.inertia = 0.5 * m * r2;
+                          } else {
+                            mp.inertia = 0.4 * m * r2 * Mat<3>::Identity();
                           }
                         }},
              s);
@@ -330,6 +359,10 @@ std::array<Vec<D>, 2> bounds(const Shape<D>& s) {
                                    hi = hi.cwiseMax(p.offset + p.half);
                                  }
                                  return std::array<Vec<D>, 2>{lo, hi};
+                               },
+                               [](const SphereShape<D>& b) {
+                                 const Vec<D> h = Vec<D>::Constant(b.radius);
+                                 return std::array<Vec<D>, 2>{-h, h};
                                }},
                     s);
 }
@@ -348,7 +381,8 @@ bool inside(const Shape<D>& s, const Vec<D>& p) {
                                           (p - z * Vec<3>::Unit(c.axis)).norm() <= c.radius;
                                  }
                                },
-                               [&](const BoxUnion<D>& u) { return union_inside<D>(u, p); }},
+                               [&](const BoxUnion<D>& u) { return union_inside<D>(u, p); },
+                               [&](const SphereShape<D>& b) { return p.norm() <= b.radius; }},
                     s);
 }
 
@@ -357,7 +391,8 @@ SurfacePoint<D> nearest_surface(const Shape<D>& s, const Vec<D>& p) {
   return std::visit(
       Overloaded{[&](const BoxShape<D>& b) { return box_surface<D>(Vec<D>::Zero(), b.half, p); },
                  [&](const CylinderShape<D>& c) { return cylinder_surface<D>(c, p); },
-                 [&](const BoxUnion<D>& u) { return union_surface<D>(u, p); }},
+                 [&](const BoxUnion<D>& u) { return union_surface<D>(u, p); },
+                 [&](const SphereShape<D>& b) { return sphere_surface<D>(b.radius, p); }},
       s);
 }
 

@@ -311,3 +311,43 @@ TEST(RigidShapes, InvalidShapesAreRejected) {
   // A 2D disc needs no length.
   EXPECT_NO_THROW(mass_properties<2>(Shape<2>(CylinderShape<2>{0.1, 0.0, 2}), Density{1.0}));
 }
+
+TEST(RigidShapes, SphereMassPropertiesSurfaceAndParticles) {
+  const double R = 0.1, rho = 2699.0;
+  const Shape<3> ball = SphereShape<3>{R};
+  const auto mp = mass_properties<3>(ball, Density{rho});
+  const double m = rho * 4.0 / 3.0 * pi * R * R * R;
+  EXPECT_NEAR(mp.mass, m, 1e-12);
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(mp.inertia(k, k), 0.4 * m * R * R, 1e-15);
+  EXPECT_EQ(mp.inertia(0, 2), 0.0);
+  const auto sum = lattice_sum<3>(ball, rho, R / 40.0);
+  EXPECT_NEAR(sum.mass / mp.mass, 1.0, 3e-3);
+  EXPECT_NEAR((sum.inertia - mp.inertia).norm() / mp.inertia.norm(), 0.0, 5e-3);
+
+  const auto [lo, hi] = bounds<3>(ball);
+  EXPECT_NEAR((hi - Vec<3>::Constant(R)).norm() + (lo + Vec<3>::Constant(R)).norm(), 0.0, 0.0);
+  EXPECT_TRUE(inside<3>(ball, Vec<3>(0.05, 0.05, 0.05)));
+  EXPECT_FALSE(inside<3>(ball, Vec<3>(0.06, 0.06, 0.06)));
+  auto s = nearest_surface<3>(ball, Vec<3>(0.0, 0.12, 0.16));  // outside: |p| = 0.2
+  EXPECT_NEAR((s.point - Vec<3>(0.0, 0.06, 0.08)).norm(), 0.0, 1e-15);
+  EXPECT_NEAR((s.normal - Vec<3>(0.0, 0.6, 0.8)).norm(), 0.0, 1e-15);
+  EXPECT_NEAR(s.distance, 0.1, 1e-15);
+  s = nearest_surface<3>(ball, Vec<3>(-0.03, 0.0, 0.0));  // inside
+  EXPECT_NEAR((s.point - Vec<3>(-R, 0.0, 0.0)).norm(), 0.0, 1e-15);
+  EXPECT_NEAR(s.distance, -0.07, 1e-15);
+  for (const auto& p : body_particles<3>(ball, 0.02, 2)) {
+    EXPECT_LE(p.norm(), R);
+    EXPECT_GT(p.norm(), R - 2 * 0.02);
+  }
+
+  // In 2D the sphere is the disc: the same mass properties and surface as a 2D cylinder.
+  const Shape<2> disc = SphereShape<2>{0.3}, cyl = CylinderShape<2>{0.3, 0.0, 2};
+  const auto a = mass_properties<2>(disc, Density{5.0}), b = mass_properties<2>(cyl, Density{5.0});
+  EXPECT_EQ(a.mass, b.mass);
+  EXPECT_EQ(a.inertia, b.inertia);
+  const Vec<2> p(0.1, -0.4);
+  EXPECT_NEAR((nearest_surface<2>(disc, p).point - nearest_surface<2>(cyl, p).point).norm(), 0.0,
+              1e-16);
+  EXPECT_EQ(body_particles<2>(disc, 0.05, 0).size(), body_particles<2>(cyl, 0.05, 0).size());
+  EXPECT_THROW(mass_properties<3>(Shape<3>(SphereShape<3>{0.0}), Density{1.0}), InputError);
+}

@@ -1,7 +1,7 @@
 #pragma once
-/// Rigid-body geometry as value types (box, cylinder, union of boxes) with exact mass properties,
-/// point-inside tests, nearest surface points and the body's particles. All coordinates are in the
-/// body frame; docs/rigid-bodies.md has the formulas.
+/// Rigid-body geometry as value types (box, cylinder, union of boxes, sphere) with exact mass
+/// properties, point-inside tests, nearest surface points and the body's particles. All coordinates
+/// are in the body frame; docs/rigid-bodies.md has the formulas.
 #include <array>
 #include <type_traits>
 #include <variant>
@@ -24,6 +24,13 @@ struct CylinderShape {
   double radius = 0.0;
   double length = 0.0;
   int axis = 2;
+};
+
+/// Sphere of `radius` centred at the origin (the contact validation cases). In 2D it is a disc, the
+/// same solid as a 2D CylinderShape.
+template <int D>
+struct SphereShape {
+  double radius = 0.0;
 };
 
 /// One box of a union: centre `offset` and half extents `half` in the body frame.
@@ -57,7 +64,7 @@ template <int D>
 BoxUnion<D> make_box_union(std::vector<BoxPart<D>> parts);
 
 template <int D>
-using Shape = std::variant<BoxShape<D>, CylinderShape<D>, BoxUnion<D>>;
+using Shape = std::variant<BoxShape<D>, CylinderShape<D>, BoxUnion<D>, SphereShape<D>>;
 
 /// Moment of inertia: the scalar about the out-of-plane axis in 2D, the full 3x3 tensor in 3D.
 template <int D>
