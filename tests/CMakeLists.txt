@@ -1,7 +1,7 @@
 # One folder of tests per module; each folder registers its tests with sisph_test().
 # The sanitizer build runs only the unit and MPI tiers (scripts/test.sh), so it does not build the
 # validation executables.
-foreach(dir core neighbours sph boundary ppe domain io rigid solver config validation)
+foreach(dir core neighbours sph boundary ppe domain io rigid contact solver config validation)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt AND TARGET sisph_${dir} OR
      (dir STREQUAL "validation" AND NOT SISPH_SANITIZE AND TARGET sisph_config AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt))
     add_subdirectory(${dir})

@@ -1,0 +1,56 @@
+#pragma once
+/// Contact probes: the points of a body's surface (body frame) whose penetration into another
+/// solid is measured against that solid's exact signed distance. No particle lattice is involved:
+/// the spacing is a contact parameter and the stiffness of a contact does not depend on it.
+///
+/// Curved bodies (a sphere; a disc, which is the 2D sphere and the 2D cylinder) have one probe at
+/// the centre with an offset rho equal to the radius: its gap from a solid is the solid's signed
+/// distance at the centre minus the radius, exact for a plane, a box, a cylinder wall or another
+/// sphere, and the contact is one Hertz contact of R* from the two radii.
+///
+/// Boxes and unions of boxes have probes of three kinds, each a Hertz point contact carrying a
+/// share (weight) of one feature, so that a feature as a whole is one Hertz contact whatever the
+/// spacing:
+///   - faces: coplanar exposed faces of the same orientation form one face of area A (length in
+///     2D); it is cut into cells of side at most `spacing` and a probe sits at each cell centre
+///     with weight (cell area)/A and the equivalent radius R_f = sqrt(A/pi) (3D) or A/2 (2D, half
+///     the face's length). A face pressed flat on a plane to a depth delta thus carries
+///     4/3 E* sqrt(R_f) delta^1.5 in total, and the weights of its probes sum to one.
+///   - edges (3D): each straight edge (collinear pieces joined) is cut into segments of length at
+///     most `spacing`, a probe at each segment's midpoint with weight (segment)/(edge length) and
+///     the radius `edge_radius` (the rounding of a real edge): a box tipped onto an edge rests on
+///     one Hertz contact of that radius.
+///   - corners (vertices: the ends of edges in 3D where edges of two directions meet, the ends of
+///     faces in 2D): one probe of weight one and radius `edge_radius`.
+/// A box resting face-down touches with its face and, at the same depth, the edges and corners
+/// around it; the total stiffness is that of the face plus those features, fixed by the geometry
+/// and the two radii, not by the spacing (the spacing sets how smoothly the pressure under a
+/// rocking face is resolved). The effective mass of a probe is its weight times the effective mass
+/// of the bodies at its point, so that the damping of a feature reproduces its restitution.
+#include <vector>
+
+#include "sisph/core/vec.hpp"
+#include "sisph/rigid/shape.hpp"
+
+namespace sisph::contact {
+
+template <int D>
+struct Probe {
+  Vec<D> r = Vec<D>::Zero();  ///< body frame, relative to the centre of mass
+  double rho = 0.0;           ///< offset: the surface is rho from r along the contact normal
+  double radius = 0.0;        ///< curvature radius for R*
+  double weight = 1.0;        ///< share of the feature
+};
+
+/// The probes of a shape (centred on its mass, as RigidBody::shape()). `edge_radius` <= 0 takes a
+/// tenth of the smallest half extent of the box or of the union's parts. Throws InputError for a 3D
+/// cylinder (no contact probes for it yet) or a non-positive spacing on a box.
+template <int D>
+std::vector<Probe<D>> make_probes(const rigid::Shape<D>& shape, double spacing, double edge_radius);
+
+/// The radius of a body for Hertz contacts against its surface: a sphere's or disc's radius,
+/// infinity for a flat-faced solid.
+template <int D>
+double surface_radius(const rigid::Shape<D>& shape);
+
+}  // namespace sisph::contact
