@@ -171,7 +171,8 @@ void ContactLoad<D>::apply(std::span<const rigid::RigidBody<D>> bodies, int b, c
 
 template <int D>
 void ContactLoad<D>::probe_contact(std::span<const rigid::RigidBody<D>> bodies, int a,
-                                   const Target& other, int p, double h, std::span<double> load) {
+                                   const Target& other, int p, double h, double reach,
+                                   std::span<double> load) {
   const auto& body = bodies[static_cast<std::size_t>(a)];
   const Probe<D>& probe = probes_[static_cast<std::size_t>(a)][static_cast<std::size_t>(p)];
   const Vec<D> x = body.position_of(probe.r);
@@ -192,8 +193,9 @@ void ContactLoad<D>::probe_contact(std::span<const rigid::RigidBody<D>> bodies, 
     n = R * s.normal;
     r_other = body_radius_[static_cast<std::size_t>(other.body)];
   }
-  const Key key{a, other.solid, p};
   const double delta = probe.rho - d;
+  if (-delta > reach) return;  // cannot reach the solid within the step
+  const Key key{a, other.solid, p};
   const Vec<D> c = x - (probe.rho - 0.5 * delta) * n;
   Vec<D> v = point_velocity<D>(body, c - body.state().position);
   if (ob != nullptr) v -= point_velocity<D>(*ob, c - ob->state().position);
@@ -267,35 +269,35 @@ void ContactLoad<D>::add(std::span<const rigid::RigidBody<D>> bodies, double /*t
   const auto nw = static_cast<int>(walls_.size());
   for (std::size_t a = 0; a < nb; ++a) {
     if (is_fixed<D>(bodies[a])) continue;
-    const double reach = bound_radius_[a] + 2.0 * dt_ * spin_speed(bodies[a], bound_radius_[a]);
+    const double margin = 2.0 * dt_ * spin_speed(bodies[a], bound_radius_[a]);
+    const double reach = bound_radius_[a] + margin;
     for (int w = 0; w < nw; ++w) {
       const auto wd =
           wall_distance<D>(walls_[static_cast<std::size_t>(w)], bodies[a].state().position);
       if (wd.distance > reach) continue;
       const Target t{w, -1, wall_material_[static_cast<std::size_t>(w)]};
       for (std::size_t p = 0; p < probes_[a].size(); ++p)
-        probe_contact(bodies, static_cast<int>(a), t, static_cast<int>(p), h, load);
+        probe_contact(bodies, static_cast<int>(a), t, static_cast<int>(p), h, margin, load);
     }
   }
   for (std::size_t a = 0; a < nb; ++a)
     for (std::size_t b = a + 1; b < nb; ++b) {
       if (is_fixed<D>(bodies[a]) && is_fixed<D>(bodies[b])) continue;
       const Vec<D> rel = bodies[a].state().position - bodies[b].state().position;
-      const double reach =
-          bound_radius_[a] + bound_radius_[b] +
+      const double margin =
           2.0 * dt_ *
-              (spin_speed(bodies[a], bound_radius_[a]) + spin_speed(bodies[b], bound_radius_[b]));
-      if (rel.norm() > reach) continue;
+          (spin_speed(bodies[a], bound_radius_[a]) + spin_speed(bodies[b], bound_radius_[b]));
+      if (rel.norm() > bound_radius_[a] + bound_radius_[b] + margin) continue;
       const bool a_probes = curved_[a] || !curved_[b];
       const bool b_probes = !curved_[a];
       const Target ta{nw + static_cast<int>(b), static_cast<int>(b), body_material_[b]};
       const Target tb{nw + static_cast<int>(a), static_cast<int>(a), body_material_[a]};
       if (a_probes)
         for (std::size_t p = 0; p < probes_[a].size(); ++p)
-          probe_contact(bodies, static_cast<int>(a), ta, static_cast<int>(p), h, load);
+          probe_contact(bodies, static_cast<int>(a), ta, static_cast<int>(p), h, margin, load);
       if (b_probes)
         for (std::size_t p = 0; p < probes_[b].size(); ++p)
-          probe_contact(bodies, static_cast<int>(b), tb, static_cast<int>(p), h, load);
+          probe_contact(bodies, static_cast<int>(b), tb, static_cast<int>(p), h, margin, load);
     }
   // The history holds exactly the points in contact at this evaluation.
   trial_.swap(next_);

@@ -112,7 +112,7 @@ class ContactLoad final : public rigid::StateLoad<D> {
   };
 
   void probe_contact(std::span<const rigid::RigidBody<D>> bodies, int a, const Target& other, int p,
-                     double h, std::span<double> load);
+                     double h, double reach, std::span<double> load);
   [[nodiscard]] double inverse_mass(const rigid::RigidBody<D>& b, int index, const Vec<D>& r,
                                     const Vec<D>& n) const;
   void apply(std::span<const rigid::RigidBody<D>> bodies, int b, const Vec<D>& c, const Vec<D>& f,
