@@ -170,19 +170,17 @@ void ContactLoad<D>::apply(std::span<const rigid::RigidBody<D>> bodies, int b, c
 }
 
 template <int D>
-void ContactLoad<D>::probe_contact(std::span<const rigid::RigidBody<D>> bodies, int a,
-                                   const Target& other, int p, double h, double reach,
-                                   std::span<double> load) {
+bool ContactLoad<D>::locate(std::span<const rigid::RigidBody<D>> bodies, int a, const Target& other,
+                            int p, double reach, Hit& hit) {
   const auto& body = bodies[static_cast<std::size_t>(a)];
   const Probe<D>& probe = probes_[static_cast<std::size_t>(a)][static_cast<std::size_t>(p)];
   const Vec<D> x = body.position_of(probe.r);
   double d = 0.0, r_other = kInf;
-  Vec<D> n;
   const rigid::RigidBody<D>* ob = nullptr;
   if (other.body < 0) {
     const auto w = wall_distance<D>(walls_[static_cast<std::size_t>(other.solid)], x);
     d = w.distance;
-    n = w.normal;
+    hit.n = w.normal;
     r_other = w.radius;
   } else {
     ob = &bodies[static_cast<std::size_t>(other.body)];
@@ -190,40 +188,92 @@ void ContactLoad<D>::probe_contact(std::span<const rigid::RigidBody<D>> bodies, 
     const auto s =
         rigid::nearest_surface<D>(ob->shape(), R.transpose() * (x - ob->state().position));
     d = s.distance;
-    n = R * s.normal;
+    hit.n = R * s.normal;
     r_other = body_radius_[static_cast<std::size_t>(other.body)];
   }
-  const double delta = probe.rho - d;
-  if (-delta > reach) return;  // cannot reach the solid within the step
-  const Key key{a, other.solid, p};
-  const Vec<D> c = x - (probe.rho - 0.5 * delta) * n;
-  Vec<D> v = point_velocity<D>(body, c - body.state().position);
-  if (ob != nullptr) v -= point_velocity<D>(*ob, c - ob->state().position);
-  const double vn = v.dot(n);
-  double inv = inverse_mass(body, a, c - body.state().position, n);
-  if (ob != nullptr) inv += inverse_mass(*ob, other.body, c - ob->state().position, n);
-  const PairLaw& law = laws_[static_cast<std::size_t>(body_material_[static_cast<std::size_t>(a)])]
-                            [static_cast<std::size_t>(other.material)];
-  const double r_star = 1.0 / (1.0 / probe.radius + 1.0 / r_other);
-  const double k0 = 4.0 / 3.0 * law.e_star * std::sqrt(r_star);
-  if (inv <= 0.0) return;
-  const double m_star = 1.0 / inv;
-  if (vn < 0.0) approach_.push_back(Approach{std::max(0.0, -delta), -vn, m_star, k0});
-  if (!(delta > 0.0)) return;
-  const NormalForce fn = hertz_normal(law, r_star, probe.weight, m_star, delta, -vn);
+  hit.delta = probe.rho - d;
+  if (-hit.delta > reach) return false;  // cannot reach the solid within the step
+  hit.p = p;
+  hit.c = x - (probe.rho - 0.5 * hit.delta) * hit.n;
+  hit.v = point_velocity<D>(body, hit.c - body.state().position);
+  if (ob != nullptr) hit.v -= point_velocity<D>(*ob, hit.c - ob->state().position);
+  const double inv = pair_inverse_mass(bodies, a, other, hit.c, hit.n);
+  if (inv <= 0.0) return false;
+  const PairLaw& law = law_of(a, other);
+  hit.r_star = 1.0 / (1.0 / probe.radius + 1.0 / r_other);
+  const double k0 = 4.0 / 3.0 * law.e_star * std::sqrt(hit.r_star);
+  hit.k = probe.weight * k0;
+  const double vn = hit.v.dot(hit.n);
+  if (vn < 0.0) approach_.push_back(Approach{std::max(0.0, -hit.delta), -vn, 1.0 / inv, k0});
+  return hit.delta > 0.0;
+}
 
+template <int D>
+double ContactLoad<D>::pair_inverse_mass(std::span<const rigid::RigidBody<D>> bodies, int a,
+                                         const Target& other, const Vec<D>& c,
+                                         const Vec<D>& n) const {
+  const auto& body = bodies[static_cast<std::size_t>(a)];
+  double inv = inverse_mass(body, a, c - body.state().position, n);
+  if (other.body >= 0) {
+    const auto& ob = bodies[static_cast<std::size_t>(other.body)];
+    inv += inverse_mass(ob, other.body, c - ob.state().position, n);
+  }
+  return inv;
+}
+
+template <int D>
+void ContactLoad<D>::pair_contact(std::span<const rigid::RigidBody<D>> bodies, int a,
+                                  const Target& other, double h, double reach,
+                                  std::span<double> load) {
+  hits_.clear();
+  const auto np = static_cast<int>(probes_[static_cast<std::size_t>(a)].size());
+  for (int p = 0; p < np; ++p) {
+    Hit hit;
+    if (locate(bodies, a, other, p, reach, hit)) hits_.push_back(hit);
+  }
+  if (hits_.empty()) return;
+  // The patch's effective mass: at the stiffness-weighted centre of its points along their mean
+  // normal; each point gets the share K_i / sum K of it.
+  double ksum = 0.0;
+  Vec<D> centre = Vec<D>::Zero(), normal = Vec<D>::Zero();
+  for (const Hit& hit : hits_) {
+    ksum += hit.k;
+    centre += hit.k * hit.c;
+    normal += hit.k * hit.n;
+  }
+  centre /= ksum;
+  const double nn = normal.norm();
+  for (const Hit& hit : hits_) {
+    double inv = nn > 0.5 * ksum ? pair_inverse_mass(bodies, a, other, centre, normal / nn) : 0.0;
+    if (!(inv > 0.0)) inv = pair_inverse_mass(bodies, a, other, hit.c, hit.n);
+    hit_force(bodies, a, other, hit, hit.k / (ksum * inv), h, load);
+  }
+}
+
+template <int D>
+void ContactLoad<D>::hit_force(std::span<const rigid::RigidBody<D>> bodies, int a,
+                               const Target& other, const Hit& hit, double m_share, double h,
+                               std::span<double> load) {
+  const Probe<D>& probe = probes_[static_cast<std::size_t>(a)][static_cast<std::size_t>(hit.p)];
+  const PairLaw& law = law_of(a, other);
+  const Vec<D>& n = hit.n;
+  const double vn = hit.v.dot(n), delta = hit.delta;
+  // hertz_normal's damping is alpha sqrt(weight m* K): m* = m_share / weight.
+  const NormalForce fn =
+      hertz_normal(law, hit.r_star, probe.weight, m_share / probe.weight, delta, -vn);
+  const Key key{a, other.solid, hit.p};
   History hist;
   if (const auto it = trial_.find(key); it != trial_.end()) hist = it->second;
-  const double kt = 8.0 * law.g_star * std::sqrt(r_star * delta) * probe.weight;
+  const double kt = 8.0 * law.g_star * std::sqrt(hit.r_star * delta) * probe.weight;
   Vec<D> xi = hist.xi;
   const double len = xi.norm();
   xi -= xi.dot(n) * n;
   const double plen = xi.norm();
   if (plen > 0.0) xi *= len / plen;
   if (hist.kt > 0.0 && kt > hist.kt) xi *= hist.kt / kt;
-  const Vec<D> vt = v - vn * n;
+  const Vec<D> vt = hit.v - vn * n;
   xi += h * vt;
-  const double eta_t = law.alpha / std::sqrt(1.5) * std::sqrt(probe.weight * m_star * kt);
+  const double eta_t = law.alpha / std::sqrt(1.5) * std::sqrt(m_share * kt);
   Vec<D> ft = -kt * xi - eta_t * vt;
   const double limit = law.friction * fn.force, mag = ft.norm();
   if (mag > limit) {
@@ -232,15 +282,15 @@ void ContactLoad<D>::probe_contact(std::span<const rigid::RigidBody<D>> bodies, 
   }
   next_[key] = History{xi, kt};
   stored_ += 0.4 * fn.elastic * delta + 0.5 * kt * xi.squaredNorm();
-  max_point_omega2_ = std::max(max_point_omega2_, (fn.stiffness + kt) / (probe.weight * m_star));
+  const double stiffness = fn.stiffness + kt;
+  max_point_omega2_ = std::max(max_point_omega2_, stiffness / m_share);
 
   const Vec<D> f = fn.force * n + ft;
-  const double stiffness = fn.stiffness + kt;
-  apply(bodies, a, c, f, stiffness, n, load);
+  apply(bodies, a, hit.c, f, stiffness, n, load);
   auto& pen = trial_pen_[static_cast<std::size_t>(a)];
   pen = std::max(pen, delta);
-  if (ob != nullptr) {
-    apply(bodies, other.body, c, -f, stiffness, n, load);
+  if (other.body >= 0) {
+    apply(bodies, other.body, hit.c, -f, stiffness, n, load);
     auto& pb = trial_pen_[static_cast<std::size_t>(other.body)];
     pb = std::max(pb, delta);
   }
@@ -276,8 +326,7 @@ void ContactLoad<D>::add(std::span<const rigid::RigidBody<D>> bodies, double /*t
           wall_distance<D>(walls_[static_cast<std::size_t>(w)], bodies[a].state().position);
       if (wd.distance > reach) continue;
       const Target t{w, -1, wall_material_[static_cast<std::size_t>(w)]};
-      for (std::size_t p = 0; p < probes_[a].size(); ++p)
-        probe_contact(bodies, static_cast<int>(a), t, static_cast<int>(p), h, margin, load);
+      pair_contact(bodies, static_cast<int>(a), t, h, margin, load);
     }
   }
   for (std::size_t a = 0; a < nb; ++a)
@@ -292,12 +341,8 @@ void ContactLoad<D>::add(std::span<const rigid::RigidBody<D>> bodies, double /*t
       const bool b_probes = !curved_[a];
       const Target ta{nw + static_cast<int>(b), static_cast<int>(b), body_material_[b]};
       const Target tb{nw + static_cast<int>(a), static_cast<int>(a), body_material_[a]};
-      if (a_probes)
-        for (std::size_t p = 0; p < probes_[a].size(); ++p)
-          probe_contact(bodies, static_cast<int>(a), ta, static_cast<int>(p), h, margin, load);
-      if (b_probes)
-        for (std::size_t p = 0; p < probes_[b].size(); ++p)
-          probe_contact(bodies, static_cast<int>(b), tb, static_cast<int>(p), h, margin, load);
+      if (a_probes) pair_contact(bodies, static_cast<int>(a), ta, h, margin, load);
+      if (b_probes) pair_contact(bodies, static_cast<int>(b), tb, h, margin, load);
     }
   // The history holds exactly the points in contact at this evaluation.
   trial_.swap(next_);

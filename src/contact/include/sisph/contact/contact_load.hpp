@@ -111,8 +111,26 @@ class ContactLoad final : public rigid::StateLoad<D> {
     double gap, speed, m_star, k0;
   };
 
-  void probe_contact(std::span<const rigid::RigidBody<D>> bodies, int a, const Target& other, int p,
-                     double h, double reach, std::span<double> load);
+  /// A probe in contact (or closing on a solid): where, how deep, how fast.
+  struct Hit {
+    int p = 0;
+    Vec<D> c, n, v;  ///< contact point, normal (out of the other solid), relative velocity
+    double delta = 0.0, r_star = 0.0;
+    double k = 0.0;  ///< weight * 4/3 E* sqrt(R*)
+  };
+  [[nodiscard]] const PairLaw& law_of(int a, const Target& other) const {
+    return laws_[static_cast<std::size_t>(body_material_[static_cast<std::size_t>(a)])]
+                [static_cast<std::size_t>(other.material)];
+  }
+  bool locate(std::span<const rigid::RigidBody<D>> bodies, int a, const Target& other, int p,
+              double reach, Hit& hit);
+  void pair_contact(std::span<const rigid::RigidBody<D>> bodies, int a, const Target& other,
+                    double h, double reach, std::span<double> load);
+  void hit_force(std::span<const rigid::RigidBody<D>> bodies, int a, const Target& other,
+                 const Hit& hit, double m_share, double h, std::span<double> load);
+  [[nodiscard]] double pair_inverse_mass(std::span<const rigid::RigidBody<D>> bodies, int a,
+                                         const Target& other, const Vec<D>& c,
+                                         const Vec<D>& n) const;
   [[nodiscard]] double inverse_mass(const rigid::RigidBody<D>& b, int index, const Vec<D>& r,
                                     const Vec<D>& n) const;
   void apply(std::span<const rigid::RigidBody<D>> bodies, int b, const Vec<D>& c, const Vec<D>& f,
@@ -134,6 +152,7 @@ class ContactLoad final : public rigid::StateLoad<D> {
   std::vector<Report> report_;
   std::vector<double> max_pen_, trial_pen_;
   std::vector<Approach> approach_;
+  std::vector<Hit> hits_;
   std::vector<rigid::Inertia<D>> inv_inertia_;  ///< world frame, at the current evaluation
   double stored_ = 0.0;
 };
