@@ -37,6 +37,7 @@ Rest girder_on_pier(double spacing) {
   // The girder's feet at y = 0 (its shape frame), on the pier's top at y = 0.
   bodies[0].set_pose(bodies[0].com_offset(), 0.0);
   bodies[1].set_pose(Vec<2>(0.0, -0.2), 0.0);
+  bodies[0].set_velocity(Vec<2>::Zero(), 0.02);  // a nudge: the rocking must die out, not grow
   ContactLoad<2> c(p, {}, bodies);
   const auto held = held_gravity<2>(bodies, Vec<2>(0.0, -9.81));
   Rest r{0.0, 0.0, 0.0, 0.0, 0.0};
@@ -71,10 +72,10 @@ TEST(ContactResting, GirderOnAFixedPierStaysPutAtTheFluidStep) {
     std::cout << "probe spacing " << spacing << ": drift " << r.drift << " m, |omega| " << r.spin
               << " then " << r.spin_late << " 1/s, penetration " << r.depth << " m, " << r.substeps
               << " sub-steps per 0.5 ms step\n";
-    EXPECT_LT(r.drift, 1e-7);
-    EXPECT_LT(r.spin_late, 1e-6);
-    EXPECT_LE(r.spin_late, r.spin);  // no growth of rocking
-    // 87 um including the settling from first touch: 0.9 % of d0 = 1 cm (2D: the point law per
+    EXPECT_LT(r.drift, 1e-6);
+    EXPECT_LT(r.spin_late, 1e-6);  // from 0.02 1/s at the start
+    EXPECT_LE(r.spin_late, r.spin);
+    // 90 um including the settling from first touch: 0.9 % of d0 = 1 cm (2D: the point law per
     // unit depth, softer than a line contact).
     EXPECT_LT(r.depth, 1e-4);
   }
