@@ -191,10 +191,22 @@ bool ContactLoad<D>::locate(std::span<const rigid::RigidBody<D>> bodies, int a, 
     hit.n = R * s.normal;
     r_other = body_radius_[static_cast<std::size_t>(other.body)];
   }
-  hit.delta = probe.rho - d;
+  // The probe's surface point nearest the solid: rho along -n, or on a spine's circle across
+  // the axis.
+  Vec<D> toward = hit.n;
+  double rho = probe.rho;
+  if (probe.axis.squaredNorm() > 0.0) {
+    const Vec<D> axis = body.rotation() * probe.axis;
+    toward = hit.n - hit.n.dot(axis) * axis;
+    const double across = toward.norm();
+    if (across < 1e-9) return false;  // along the axis: the end discs and rims take it
+    toward /= across;
+    rho *= across;
+  }
+  hit.delta = rho - d;
   if (-hit.delta > reach) return false;  // cannot reach the solid within the step
   hit.p = p;
-  hit.c = x - (probe.rho - 0.5 * hit.delta) * hit.n;
+  hit.c = x - probe.rho * toward + 0.5 * hit.delta * hit.n;  // midway across the overlap
   hit.v = point_velocity<D>(body, hit.c - body.state().position);
   if (ob != nullptr) hit.v -= point_velocity<D>(*ob, hit.c - ob->state().position);
   const double inv = pair_inverse_mass(bodies, a, other, hit.c, hit.n);

@@ -177,6 +177,42 @@ std::vector<Probe<D>> box_probes(const rigid::BoxUnion<D>& u, double spacing, do
   return out;
 }
 
+std::vector<Probe<3>> cylinder_probes(const rigid::CylinderShape<3>& c, double spacing,
+                                      double edge_radius) {
+  if (!(spacing > 0.0)) throw InputError("contact: the probe spacing must be positive");
+  const double r = c.radius, half = 0.5 * c.length;
+  if (!(edge_radius > 0.0)) edge_radius = 0.1 * std::min(r, half);
+  const Vec<3> e = Vec<3>::Unit(c.axis), u = Vec<3>::Unit((c.axis + 1) % 3),
+               w = Vec<3>::Unit((c.axis + 2) % 3);
+  std::vector<Probe<3>> out;
+  const int ns = pieces(-half, half, spacing);
+  for (int i = 0; i < ns; ++i) {
+    Probe<3> p{(-half + (i + 0.5) * c.length / ns) * e, r, r, 1.0 / ns};
+    p.axis = e;
+    out.push_back(p);
+  }
+  const int ng = pieces(-r, r, spacing);
+  const double cell = 2.0 * r / ng;
+  std::vector<Vec<2>> disc;
+  for (int i = 0; i < ng; ++i)
+    for (int j = 0; j < ng; ++j) {
+      const Vec<2> q(-r + (i + 0.5) * cell, -r + (j + 0.5) * cell);
+      if (q.norm() <= r) disc.push_back(q);
+    }
+  const int nr = std::max(3, pieces(0.0, 2.0 * std::numbers::pi * r, spacing));
+  for (const double end : {-half, half}) {
+    for (const auto& q : disc)
+      out.push_back(
+          Probe<3>{end * e + q[0] * u + q[1] * w, 0.0, r, 1.0 / static_cast<double>(disc.size())});
+    for (int k = 0; k < nr; ++k) {
+      const double phi = 2.0 * std::numbers::pi * (k + 0.5) / nr;
+      out.push_back(Probe<3>{end * e + r * (std::cos(phi) * u + std::sin(phi) * w), 0.0,
+                             edge_radius, 1.0 / nr});
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 template <int D>
@@ -188,7 +224,7 @@ std::vector<Probe<D>> make_probes(const rigid::Shape<D>& shape, double spacing,
     if constexpr (D == 2) {
       return {Probe<D>{Vec<D>::Zero(), c->radius, c->radius, 1.0}};
     } else {
-      throw InputError("contact: a 3D cylinder body has no contact probes yet");
+      return cylinder_probes(*c, spacing, edge_radius);
     }
   }
   return box_probes<D>(as_union<D>(shape), spacing, edge_radius);

@@ -31,7 +31,8 @@ Vec<3> random_vector(Rng& rng, double scale) {
                 uniform(rng, -scale, scale));
 }
 
-/// Lowest (dir = -1) or highest (dir = +1) reach of a body along z from its centre.
+/// Lowest (dir = -1) or highest (dir = +1) reach of a body along z from its centre (of the
+/// bounding box's corners for a cylinder: then it starts a little further off).
 double extent_z(const rigid::RigidBody<3>& b, double dir) {
   if (const auto* s = std::get_if<rigid::SphereShape<3>>(&b.shape())) return dir * s->radius;
   const auto [lo, hi] = rigid::bounds<3>(b.shape());
@@ -109,7 +110,8 @@ ContactParams random_params(Rng& rng, int bodies, int walls) {
 
 /// A 3D sphere or box thrown at a floor, at a sphere or at a box, at random angles and spins.
 Outcome random_3d(Rng& rng) {
-  const int kind = static_cast<int>(uniform(rng, 0.0, 5.0));  // 0-1 on the floor, 2-4 pairs
+  // 0-1: sphere, box on the floor; 2-4: pairs; 5: a cylinder on the floor.
+  const int kind = static_cast<int>(uniform(rng, 0.0, 6.0));
   auto make = [&](bool sphere) {
     return sphere ? rigid::RigidBody<3>(rigid::SphereShape<3>{uniform(rng, 0.03, 0.1)},
                                         rigid::Density{uniform(rng, 500, 3000)},
@@ -123,12 +125,18 @@ Outcome random_3d(Rng& rng) {
   std::vector<WallShape<3>> walls;
   const double gap = 1e-4, speed = uniform(rng, 0.1, 2.0);
   // From the normal: up to 86 degrees on the floor, 57 between bodies (which then still meet).
-  const double angle = uniform(rng, 0.0, kind <= 1 ? 1.5 : 1.0);
+  const double angle = uniform(rng, 0.0, kind <= 1 || kind == 5 ? 1.5 : 1.0);
   const double azimuth = uniform(rng, 0.0, 2.0 * std::numbers::pi);
   const Vec<3> v(speed * std::sin(angle) * std::cos(azimuth),
                  speed * std::sin(angle) * std::sin(azimuth), -speed * std::cos(angle));
-  if (kind <= 1) {
-    bodies.push_back(make(kind == 0));
+  if (kind <= 1 || kind == 5) {
+    if (kind == 5) {
+      bodies.emplace_back(rigid::CylinderShape<3>{uniform(rng, 0.03, 0.1), uniform(rng, 0.05, 0.3),
+                                                  static_cast<int>(uniform(rng, 0.0, 3.0))},
+                          rigid::Density{uniform(rng, 500, 3000)}, rigid::Dofs<3>::all_free());
+    } else {
+      bodies.push_back(make(kind == 0));
+    }
     WallShape<3> floor;
     floor.lo = Vec<3>(-10, -10, -1);
     floor.hi = Vec<3>(10, 10, 0);

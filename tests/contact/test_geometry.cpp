@@ -163,7 +163,26 @@ TEST(ContactGeometry, ProbeWeightsMakeEachFeatureOneContact) {
   }
   EXPECT_NEAR(feet, 1.0, 1e-12);
   EXPECT_EQ(corners, 12);
-  EXPECT_THROW(make_probes<3>(rigid::CylinderShape<3>{0.1, 0.2, 2}, 0.01, 0.0), InputError);
+  EXPECT_THROW(make_probes<3>(rigid::CylinderShape<3>{0.1, 0.2, 2}, 0.0, 0.0), InputError);
+  // A 3D cylinder: its spine, two end discs and two rims each sum to one.
+  const auto pc = make_probes<3>(rigid::CylinderShape<3>{0.1, 0.3, 1}, 0.02, 0.0);
+  double spine = 0.0, discs = 0.0, rims = 0.0;
+  for (const auto& p : pc) {
+    if (p.axis.squaredNorm() > 0.0) {
+      spine += p.weight;
+      EXPECT_EQ(p.rho, 0.1);
+    } else if (p.radius == 0.1) {
+      discs += p.weight;
+      EXPECT_LE(std::hypot(p.r[0], p.r[2]), 0.1);
+    } else {
+      rims += p.weight;
+      EXPECT_NEAR(std::hypot(p.r[0], p.r[2]), 0.1, 1e-15);
+      EXPECT_NEAR(p.radius, 0.01, 1e-15);
+    }
+  }
+  EXPECT_NEAR(spine, 1.0, 1e-12);
+  EXPECT_NEAR(discs, 2.0, 1e-12);
+  EXPECT_NEAR(rims, 2.0, 1e-12);
 }
 
 TEST(ContactGeometry, FlatFaceForceDoesNotDependOnTheProbeSpacing) {
@@ -196,4 +215,41 @@ TEST(ContactGeometry, FlatFaceForceDoesNotDependOnTheProbeSpacing) {
   const double edges = 8.0 * 4.0 / 3.0 * es * std::sqrt(0.005);  // 4 edges + 4 corners
   const double expect = (face + edges) * std::pow(1e-5, 1.5);
   for (double f : force) EXPECT_NEAR(f / expect, 1.0, 1e-12);
+}
+
+TEST(ContactGeometry, CylinderBodyRestsOnItsSideAndOnItsEnd) {
+  // A 3D cylinder (axis y) on a floor, lying and standing: it settles with the contact carrying its
+  // weight; lying, it is one Hertz contact of its radius along its length.
+  for (const bool lying : {true, false}) {
+    ContactParams p;
+    p.materials = {Material{"pla", 5e9, 0.28}};
+    p.default_restitution = 0.5;
+    p.default_friction = 0.3;
+    p.body_material = {"pla"};
+    p.wall_material = {"pla"};
+    p.probe_spacing = 0.03;
+    WallShape<3> floor;
+    floor.lo = Vec<3>(-5, -5, -1);
+    floor.hi = Vec<3>(5, 5, 0);
+    std::vector<rigid::RigidBody<3>> bodies;
+    bodies.emplace_back(rigid::CylinderShape<3>{0.05, 0.2, lying ? 1 : 2}, rigid::Density{1250.0},
+                        rigid::Dofs<3>::all_free());
+    bodies[0].set_pose(Vec<3>(0, 0, lying ? 0.05 : 0.1), Eigen::Quaterniond::Identity());
+    ContactLoad<3> c(p, {floor}, bodies);
+    const auto held = held_gravity<3>(bodies, Vec<3>(0, 0, -9.81));
+    run<3>(bodies, c, held, 1e-3, 0.3, [](double) { return false; });
+    const double weight = bodies[0].mass() * 9.81;
+    EXPECT_NEAR(c.force(0)[2] / weight, 1.0, 1e-6) << (lying ? "lying" : "standing");
+    EXPECT_LT(bodies[0].angular_velocity().norm(), 1e-9);
+    if (lying) {
+      // The spine (4/3 E* sqrt(R) delta^1.5 = weight alone) and the lowest rim points at the two
+      // ends: a little less deep than the spine alone.
+      const double es = 5e9 / (2.0 * (1.0 - 0.28 * 0.28));
+      const double delta = std::pow(weight / (4.0 / 3.0 * es * std::sqrt(0.05)), 2.0 / 3.0);
+      const double depth = 0.05 - bodies[0].state().position[2];
+      EXPECT_GT(depth / delta, 0.9);
+      EXPECT_LE(depth / delta, 1.0);
+      EXPECT_EQ(c.active_points(0), 7 + 2);  // 7 spine points (0.2 / 0.03), a rim point per end
+    }
+  }
 }

@@ -22,6 +22,12 @@
 ///     one Hertz contact of that radius.
 ///   - corners (vertices: the ends of edges in 3D where edges of two directions meet, the ends of
 ///     faces in 2D): one probe of weight one and radius `edge_radius`.
+/// A 3D cylinder has spine probes along its axis (segment midpoints, at most `spacing` apart,
+/// weight (segment)/(length), offset and radius its radius: lying on a plane it is one Hertz
+/// contact of R = radius spread along its length, exact for the plane's distance at any tilt),
+/// its two end discs as faces (the cells of a square grid of side `spacing` whose centres fall in
+/// the disc, weights normalised to one, R_f = radius) and its two rims as edges (points at most
+/// `spacing` apart round the circle, weight 1/count, radius `edge_radius`).
 /// A box resting face-down touches with its face and, at the same depth, the edges and corners
 /// around it; the total stiffness is that of the face plus those features, fixed by the geometry
 /// and the two radii, not by the spacing (the spacing sets how smoothly the pressure under a
@@ -40,11 +46,15 @@ struct Probe {
   double rho = 0.0;           ///< offset: the surface is rho from r along the contact normal
   double radius = 0.0;        ///< curvature radius for R*
   double weight = 1.0;        ///< share of the feature
+  /// A cylinder's spine (3D): the unit axis in the body frame, zero otherwise. The surface is then
+  /// the circle of radius rho about r across the axis: its point nearest a solid of normal n is
+  /// rho |n_perp| from r, n_perp the part of n across the axis.
+  Vec<D> axis = Vec<D>::Zero();
 };
 
 /// The probes of a shape (centred on its mass, as RigidBody::shape()). `edge_radius` <= 0 takes a
-/// tenth of the smallest half extent of the box or of the union's parts. Throws InputError for a 3D
-/// cylinder (no contact probes for it yet) or a non-positive spacing on a box.
+/// tenth of the smallest half extent of the box or of the union's parts (of the radius and half
+/// length of a cylinder). Throws InputError for a non-positive spacing on a box or a 3D cylinder.
 template <int D>
 std::vector<Probe<D>> make_probes(const rigid::Shape<D>& shape, double spacing, double edge_radius);
 
