@@ -10,10 +10,18 @@
 /// stiffness of one face).
 ///
 /// A contact point: penetration delta = rho - d(x) > 0 with d the other solid's signed distance
-/// at the probe x, n its outward normal there; the force acts at c = x - (rho - delta/2) n, on the
-/// body along +n and on the other body (if any) opposite. The effective mass m* is
-/// 1/m* = sum over the two bodies of n . (M^-1 n) at c (translation and rotation, restricted to the
-/// free degrees of freedom), times the probe's weight.
+/// at the probe x (for a cylinder's spine rho |n_perp|, probes.hpp), n its outward normal there;
+/// the force acts at c, midway across the overlap, on the body along +n and on the other body (if
+/// any) opposite.
+///
+/// Effective mass: the points of one body against one solid form a patch; its effective mass m_p
+/// is 1/m_p = sum over the two bodies of n . (M^-1 n) (translation and rotation, restricted to the
+/// free degrees of freedom) at the patch's stiffness-weighted centre along its mean normal, and
+/// each point takes the share K_i / sum_j K_j of it (K = weight * 4/3 E* sqrt(R*)). A face with its
+/// edges and corners landing flat then damps as one contact of the summed stiffness on the body's
+/// mass, a corner alone with the mass at the corner (rotation included), a sphere with its mass
+/// (tests: e within 0.1 % face-down, 2 % corner-down). Where the mean normal is ill-defined (|sum K
+/// n| < sum K / 2, a body in a tank's corner) each point uses the effective mass at itself.
 ///
 /// Tangential history: the elastic tangential displacement xi of each active contact point, keyed
 /// by (body, other solid, probe) in a std::map (deterministic order), created at zero when the
@@ -29,9 +37,22 @@
 /// Sub-step (substep()): h = substep_fraction / omega, omega^2 the largest over free bodies of
 /// sum_i S_i / m and sum_i S_i |r_i x n_i|^2 / I_min (S_i = S_n + S_t of every active point, r_i
 /// from the centre of mass, I_min the smallest principal moment: the rocking of a face resting on
-/// many points) and over points of S_i / m*_i; and, for every probe approaching a solid and due to
-/// reach it within the rest of the step, h <= t_c / steps_per_contact with t_c = 2.94 delta_max/v
-/// the Hertz contact time at its approach speed.
+/// many points) and over points of S_i / m_i (m_i the point's mass share); and, for every probe
+/// closing on a solid and due to reach it within the rest of the step, h <= max(t_c /
+/// steps_per_contact, gap / (2 v)) with t_c = 2.94 delta_max / v the Hertz contact time at its
+/// approach speed v (effective mass at the point). A girder resting on a pier at the paper's PLA
+/// takes 4 sub-steps per fluid step of 0.5 ms (tests/contact/test_resting.cpp).
+///
+/// In the fluid coupling (for the lead): the coupling iterates on the bodies' fluid load, held
+/// constant over the step; every trial integrates the bodies with this load evaluated at every
+/// sub-step from the committed history (begin_trial), so a trial is a function of the fluid load
+/// alone and the quasi-Newton secants see contact as part of the body response. When the set of
+/// active points changes between iterations the response is not smooth there; the secants stay
+/// valid as long as the iteration converges, and resetting them when active_points() of a body
+/// changes between two iterations is the safe choice. Only the converged trial is committed.
+/// Walls with periodic axes have no faces along them. The velocity the damping sees is the one
+/// after the first half kick of advance_bodies (velocity Verlet); the restitution error that
+/// leaves is below 1.6 % at the default sub-step (test_hertz.cpp).
 #include <array>
 #include <map>
 #include <string>

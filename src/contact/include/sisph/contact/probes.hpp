@@ -31,8 +31,12 @@
 /// A box resting face-down touches with its face and, at the same depth, the edges and corners
 /// around it; the total stiffness is that of the face plus those features, fixed by the geometry
 /// and the two radii, not by the spacing (the spacing sets how smoothly the pressure under a
-/// rocking face is resolved). The effective mass of a probe is its weight times the effective mass
-/// of the bodies at its point, so that the damping of a feature reproduces its restitution.
+/// rocking face is resolved). How the points share the effective mass is in contact_load.hpp.
+///
+/// 2D: forces are per unit depth and the law is the same point law (a disc is one Hertz contact
+/// of its radius, a face one of half its length, the force read as per unit depth). It is softer
+/// than a line contact: the 2D PLA girder set down on a concrete pier goes 90 um deep
+/// (test_resting.cpp), 0.9 % of d0 = 1 cm.
 #include <vector>
 
 #include "sisph/core/vec.hpp"
