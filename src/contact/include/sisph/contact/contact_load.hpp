@@ -92,6 +92,9 @@ class ContactLoad final : public rigid::StateLoad<D> {
   void add(std::span<const rigid::RigidBody<D>> bodies, double t, double h,
            std::span<double> load) override;
   void commit() override;
+  /// The committed history as doubles: the number n of active points, then per point (in key
+  /// order) body, other solid, probe, xi (D components), k_t; then the largest penetration of
+  /// each body. unpack() throws InputError when the size does not fit the bodies.
   [[nodiscard]] std::vector<double> pack() const override;
   void unpack(std::span<const double> state) override;
 
