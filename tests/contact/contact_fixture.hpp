@@ -40,6 +40,8 @@ class Recorder final : public rigid::StateLoad<D> {
       if (first < 0.0) first = t;
       last = t;
       peak = std::max(peak, inner_.force(0).norm());
+      lowest = std::min(lowest, inner_.force(0)[D - 1]);
+      clipped += inner_.force(0)[D - 1] == 0.0 ? 1 : 0;
     }
   }
   void commit() override { inner_.commit(); }
@@ -47,6 +49,8 @@ class Recorder final : public rigid::StateLoad<D> {
   void unpack(std::span<const double> s) override { inner_.unpack(s); }
 
   double peak = 0.0, first = -1.0, last = -1.0, touch = -1.0, leave = -1.0;
+  double lowest = 1e300;  ///< smallest force on body 0 along the last axis while in contact
+  int clipped = 0;        ///< evaluations in contact with that force exactly zero
   long evaluations = 0;
   std::function<double(std::span<const rigid::RigidBody<D>>)> gap;
 

@@ -19,6 +19,8 @@ constexpr double kR = 0.1, kE = 70e9, kNu = 0.3, kRho = 2699.0;
 
 struct Impact {
   double peak, duration, restitution;
+  double lowest = 0.0;  ///< smallest normal force in contact
+  int clipped = 0;      ///< evaluations in contact with the force clipped to zero
 };
 
 /// A sphere (3D) or disc (2D) dropped at speed v on a floor (the solid z < 0), no gravity.
@@ -50,7 +52,8 @@ Impact normal_impact(double v, double e, int steps_per_contact) {
   // Steps of 1 ms, longer than the contact: the sub-steps are the contact load's own.
   run<D>(bodies, rec, held, 1e-3, 0.05,
          [&](double) { return rec.last > 0.0 && contact.active_points(0) == 0; });
-  return Impact{rec.peak, rec.leave - rec.touch, bodies[0].state().velocity[D - 1] / v};
+  return Impact{rec.peak, rec.leave - rec.touch, bodies[0].state().velocity[D - 1] / v, rec.lowest,
+                rec.clipped};
 }
 
 /// Hertz: delta_max = (15 m v^2 / (16 E* sqrt(R)))^(2/5), F_max = 4/3 E* sqrt(R) delta^1.5,
@@ -113,6 +116,11 @@ TEST(ContactHertz, RestitutionWithinTwoPercentAtEverySpeed) {
                 << ", F_max = " << got.peak << " N\n";
       EXPECT_NEAR(got.restitution / e, 1.0, 0.02) << "e = " << e << ", v = " << v;
       EXPECT_LE(got.restitution, 1.0 + 1e-3);
+      EXPECT_GE(got.lowest, 0.0);  // never attracting
+      // Damped, the force vanishes before the overlap does: the clip acts at the end.
+      if (e < 1.0) {
+        EXPECT_GT(got.clipped, 0);
+      }
     }
   const Impact disc = normal_impact<2>(1.0, 0.8, 50);
   EXPECT_NEAR(disc.restitution / 0.8, 1.0, 0.02);
