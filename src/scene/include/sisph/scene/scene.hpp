@@ -106,6 +106,7 @@ struct WallSpec {
   bool open_top = true;  ///< tank
   double slip = 0.0;
   WallMotion motion;
+  std::string material;  ///< contact material (contact.materials); empty: contact's default
   Vec3 centre{0, 0, 0};                ///< cylinder
   double radius = 0.0;                 ///< cylinder
   int cylinder_axis = 2;               ///< cylinder (3D): 0, 1, 2 = x, y, z
@@ -133,12 +134,12 @@ struct CouplingParams {
 /// in x-z, rotation about y). The body's `layers` of particles lie inside its surface; `slip` as a
 /// wall's.
 struct BodySpec {
-  enum class Shape { Box, Cylinder, Union };
+  enum class Shape { Box, Cylinder, Union, Sphere };
   enum class Motion { Free, Fixed, Planar };
   std::string name;
   Shape shape = Shape::Box;
   Vec3 size{0, 0, 0};   ///< box: full side lengths
-  double radius = 0.0;  ///< cylinder
+  double radius = 0.0;  ///< cylinder, sphere (a disc in 2D)
   double length = 0.0;  ///< cylinder (3D): full length along `cylinder_axis`
   int cylinder_axis = 2;
   std::vector<std::array<Vec3, 2>> parts;  ///< union: [min, max] of each box, shape frame
@@ -152,6 +153,38 @@ struct BodySpec {
   Motion motion = Motion::Free;
   int layers = 3;
   double slip = 0.0;
+  std::string material;  ///< contact material (contact.materials); empty: contact's default
+};
+
+/// A contact material: Young's modulus and Poisson's ratio.
+struct ContactMaterialSpec {
+  std::string name;
+  double youngs_modulus = 0.0;  ///< E [Pa], > 0
+  double poisson_ratio = 0.0;   ///< nu, in (-1, 0.5]
+};
+
+/// Friction and restitution of a pair of materials (either order).
+struct ContactPairSpec {
+  std::array<std::string, 2> materials;
+  double friction = 0.0;     ///< Coulomb coefficient mu >= 0
+  double restitution = 1.0;  ///< normal restitution e in (0, 1]
+};
+
+/// Contact between bodies and walls (contact/contact_load.hpp; docs/rigid-bodies.md). Absent
+/// (`enabled` false): no contact stage, and a body within a spacing of another solid stops the
+/// run.
+struct ContactSpec {
+  bool enabled = false;  ///< true when the scene has a `contact` block
+  std::vector<ContactMaterialSpec> materials;
+  std::vector<ContactPairSpec> pairs;
+  std::string default_material;  ///< of bodies and walls without one; empty: the first listed
+  double friction = 0.0;         ///< of pairs not listed
+  double restitution = 1.0;      ///< of pairs not listed
+  double probe_spacing = 0.0;    ///< probes on flat faces and edges [m]; 0: d0 / 2
+  double edge_radius = 0.0;      ///< rounding of edges and corners [m]; 0: the probes' default
+  double substep_fraction = 0.1;  ///< omega h of the contact sub-step
+  /// The run stops when a body is deeper than this fraction of d0 inside another solid.
+  double penetration_limit = 0.5;
 };
 
 struct ProbeSpec {
@@ -176,6 +209,7 @@ struct Scene {
   ShiftingParams shifting;
   BoundaryParams boundary;
   CouplingParams coupling;
+  ContactSpec contact;
   OutputParams output;
   std::vector<FluidBlock> fluid_blocks;
   std::vector<WallSpec> walls;
