@@ -2,5 +2,5 @@
 # headers stay here; the public ones are in include/sisph/config/.
 sisph_module(config
   SOURCES scene_loader.cpp text.cpp keys.cpp reader.cpp read_sections.cpp read_geometry.cpp
-          read_bodies.cpp overrides.cpp scene_writer.cpp
+          read_bodies.cpp read_contact.cpp overrides.cpp scene_writer.cpp
   DEPENDS sisph::scene sisph::core PRIVATE_DEPENDS yaml-cpp)

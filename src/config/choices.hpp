@@ -62,6 +62,7 @@ inline constexpr auto kBodyShapes = std::to_array<Choice<BodySpec::Shape>>({
     {"box", BodySpec::Shape::Box},
     {"cylinder", BodySpec::Shape::Cylinder},
     {"union", BodySpec::Shape::Union},
+    {"sphere", BodySpec::Shape::Sphere},
 });
 inline constexpr auto kBodyMotions = std::to_array<Choice<BodySpec::Motion>>({
     {"free", BodySpec::Motion::Free},

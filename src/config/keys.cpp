@@ -80,6 +80,28 @@ const auto kKeys = std::to_array<KeyEntry>({
     {"coupling", kMap},
     {"coupling.tolerance", kScalar, kValue, W(fmt(s.coupling.tolerance))},
     {"coupling.max_iterations", kScalar, kValue, W(std::to_string(s.coupling.max_iterations))},
+    // Written by hand (write_contact), and only when enabled: a scene without the block echoes
+    // none.
+    {"contact", kMap, kNone, nullptr, nullptr, write_contact},
+    {"contact.materials", kList, kRequired},
+    {"contact.materials.#", kMap},
+    {"contact.materials.#.name", kScalar, kRequired},
+    {"contact.materials.#.youngs_modulus", kScalar, kRequired},
+    {"contact.materials.#.poisson_ratio", kScalar, kRequired},
+    {"contact.pairs", kList},
+    {"contact.pairs.#", kMap},
+    {"contact.pairs.#.materials", kVector, kRequired},
+    // contact.friction and contact.restitution.
+    {"contact.pairs.#.friction", kScalar, kDescribed},
+    {"contact.pairs.#.restitution", kScalar, kDescribed},
+    // The first material listed.
+    {"contact.default_material", kScalar, kDescribed, W(quote(s.contact.default_material))},
+    {"contact.friction", kScalar, kValue, W(fmt(s.contact.friction))},
+    {"contact.restitution", kScalar, kValue, W(fmt(s.contact.restitution))},
+    {"contact.probe_spacing", kScalar, kValue, W(fmt(s.contact.probe_spacing))},
+    {"contact.edge_radius", kScalar, kValue, W(fmt(s.contact.edge_radius))},
+    {"contact.substep_fraction", kScalar, kValue, W(fmt(s.contact.substep_fraction))},
+    {"contact.penetration_limit", kScalar, kValue, W(fmt(s.contact.penetration_limit))},
     {"output", kMap},
     {"output.interval", kScalar, kValue, W(fmt(s.output.interval))},
     {"output.particles", kScalar, kValue, W(std::string(yes_no(s.output.particles)))},
@@ -105,6 +127,8 @@ const auto kKeys = std::to_array<KeyEntry>({
      D(std::string(name_of(kComponents, WallSpec{}.cylinder_axis)))},
     {"geometry.walls.#.extent", kVector, kRequired},
     {"geometry.walls.#.slip", kScalar, kValue, nullptr, D(fmt(WallSpec{}.slip))},
+    // contact.default_material.
+    {"geometry.walls.#.material", kScalar, kDescribed},
     {"geometry.walls.#.motion", kMap, kValue, nullptr,
      D(std::string(name_of(kMotionTypes, WallMotion{}.type)))},
     {"geometry.walls.#.motion.type", kScalar, kRequired},
@@ -141,6 +165,8 @@ const auto kKeys = std::to_array<KeyEntry>({
      D(std::string(name_of(kBodyMotions, BodySpec{}.motion)))},
     {"bodies.#.layers", kScalar, kValue, nullptr, D(std::to_string(BodySpec{}.layers))},
     {"bodies.#.slip", kScalar, kValue, nullptr, D(fmt(BodySpec{}.slip))},
+    // contact.default_material.
+    {"bodies.#.material", kScalar, kDescribed},
     {"probes", kList, kNone, nullptr, nullptr, write_probes},
     {"probes.#", kMap},
     {"probes.#.name", kScalar, kRequired},

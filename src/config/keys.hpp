@@ -28,8 +28,8 @@ struct KeyEntry {
   std::string (*write)(const Scene&) = nullptr;
   /// A key of a list entry with Default::Value: its default, from a default-constructed entry.
   std::string (*entry_default)() = nullptr;
-  /// A top-level key whose whole subtree scene_to_yaml writes by hand (geometry, bodies, probes:
-  /// lists of entries of several types).
+  /// A top-level key whose whole subtree scene_to_yaml writes by hand (contact, geometry, bodies,
+  /// probes: lists of entries of several types; contact only when the scene has it).
   void (*write_block)(std::ostream&, const Scene&) = nullptr;
 };
 
@@ -43,6 +43,7 @@ std::optional<Shape> shape_of(std::string_view pattern);
 std::vector<std::string_view> keys_of(std::string_view pattern);
 
 /// The blocks scene_to_yaml writes by hand (scene_writer.cpp).
+void write_contact(std::ostream& o, const Scene& s);
 void write_geometry(std::ostream& o, const Scene& s);
 void write_bodies(std::ostream& o, const Scene& s);
 void write_probes(std::ostream& o, const Scene& s);

@@ -16,7 +16,8 @@ bool valid_probe_name(std::string_view name) {
 
 }  // namespace
 
-/// Rigid bodies (issue 4): shape, mass (density xor mass), initial pose and velocity, motion.
+/// Rigid bodies (issue 4): shape, mass (density xor mass), initial pose and velocity, motion,
+/// contact material.
 void read_bodies(const Reader& r, const MapView& root, Scene& s) {
   const auto bodies = root.get("bodies");
   if (!bodies) return;
@@ -51,6 +52,12 @@ void read_bodies(const Reader& r, const MapView& root, Scene& s) {
           body.length = r.number(sh.need("length"), kPositive);
           body.cylinder_axis = sh.choice("axis", kComponents, body.cylinder_axis);
         }
+        break;
+      }
+      case BodySpec::Shape::Sphere: {
+        constexpr auto keys = std::to_array<std::string_view>({"type", "radius"});
+        sh.restrict_to(keys, "a 'sphere' shape");
+        body.radius = r.number(sh.need("radius"), kPositive);
         break;
       }
       case BodySpec::Shape::Union: {
@@ -99,6 +106,7 @@ void read_bodies(const Reader& r, const MapView& root, Scene& s) {
       r.fail(*m.get("motion"), "'planar' is for 3D bodies (a 2D body moves in its plane)");
     body.layers = m.integer("layers", body.layers, 1);
     body.slip = m.number("slip", body.slip, kUnit);
+    body.material = read_material(r, m, s);
     s.bodies.push_back(body);
   }
 }

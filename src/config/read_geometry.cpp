@@ -85,11 +85,11 @@ WallSpec read_cylinder_wall(const Reader& r, const MapView& m, const Scene& s) {
   wall.type = WallSpec::Type::Cylinder;
   if (dim == 2) {
     constexpr auto keys =
-        std::to_array<std::string_view>({"type", "centre", "radius", "slip", "motion"});
+        std::to_array<std::string_view>({"type", "centre", "radius", "slip", "material", "motion"});
     m.restrict_to(keys, "a 'cylinder' wall in 2D");
   } else {
     constexpr auto keys = std::to_array<std::string_view>(
-        {"type", "centre", "radius", "axis", "extent", "slip", "motion"});
+        {"type", "centre", "radius", "axis", "extent", "slip", "material", "motion"});
     m.restrict_to(keys, "a 'cylinder' wall");
   }
   const Item centre = m.need("centre");
@@ -137,6 +137,7 @@ WallSpec read_cylinder_wall(const Reader& r, const MapView& m, const Scene& s) {
                    fmt(s.domain.lo[d]) + ", " + fmt(s.domain.hi[d]) + "]");
   }
   wall.slip = m.number("slip", wall.slip, kUnit);
+  wall.material = read_material(r, m, s);
   wall.motion = read_motion(r, m, s);
   return wall;
 }
@@ -178,11 +179,11 @@ void read_geometry(const Reader& r, const MapView& root, Scene& s) {
       }
       if (wall.type == WallSpec::Type::Box) {
         constexpr auto keys =
-            std::to_array<std::string_view>({"type", "min", "max", "slip", "motion"});
+            std::to_array<std::string_view>({"type", "min", "max", "slip", "material", "motion"});
         m.restrict_to(keys, "a 'box' wall");
       } else {
         constexpr auto keys = std::to_array<std::string_view>(
-            {"type", "min", "max", "layers", "open_top", "slip", "motion"});
+            {"type", "min", "max", "layers", "open_top", "slip", "material", "motion"});
         m.restrict_to(keys, "a 'tank' wall");
       }
       const Item min_item = m.need("min");
@@ -193,6 +194,7 @@ void read_geometry(const Reader& r, const MapView& root, Scene& s) {
       wall.layers = m.integer("layers", wall.layers, 1);
       wall.open_top = m.boolean("open_top", wall.open_top);
       wall.slip = m.number("slip", wall.slip, kUnit);
+      wall.material = read_material(r, m, s);
       wall.motion = read_motion(r, m, s);
       // Every wall particle must lie in the domain: a tank's layers stand outside [min, max].
       Vec3 outer_lo = wall.min, outer_hi = wall.max;

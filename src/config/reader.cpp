@@ -5,6 +5,9 @@ namespace sisph::config {
 void Reader::fail(const YAML::Mark& mark, std::string_view path, std::string_view what) const {
   std::string msg;
   const Override* ov = owner(path);
+  // A value without a position is in a mapping an override created (`--set contact.friction=0.1`
+  // without a contact block): the file has no line for it, the override is the cause.
+  if (ov == nullptr && mark.is_null()) ov = changed_part(parent_of(path));
   if (ov != nullptr) {
     msg = "--set " + ov->text + ": ";
   } else {

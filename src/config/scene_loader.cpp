@@ -5,9 +5,9 @@
 //
 // The loader in files: text.hpp (key paths, number formatting, hints), choices.hpp (enum names),
 // keys.cpp (the key table: schema, defaults, the order scene_to_yaml writes), reader.hpp (Reader
-// and MapView), sections.hpp with read_sections.cpp, read_geometry.cpp and read_bodies.cpp (the
-// scene section by section), overrides.cpp (`--set`), scene_writer.cpp (scene_to_yaml) and this
-// file (documents, the order of the sections, the public entry points).
+// and MapView), sections.hpp with read_sections.cpp, read_contact.cpp, read_geometry.cpp and
+// read_bodies.cpp (the scene section by section), overrides.cpp (`--set`), scene_writer.cpp
+// (scene_to_yaml) and this file (documents, the order of the sections, the public entry points).
 #include "sisph/config/scene_loader.hpp"
 
 #include <yaml-cpp/eventhandler.h>
@@ -50,6 +50,7 @@ Scene build_scene(const Reader& r, const Item& root_item, const std::string& sou
   read_shifting(r, root, s);
   read_boundary(r, root, s);
   read_coupling(r, root, s);
+  read_contact(r, root, s);
   read_output(r, root, s);
   read_geometry(r, root, s);
   read_bodies(r, root, s);

@@ -1,6 +1,6 @@
 // scene_to_yaml: the resolved scene in the same schema, every key with its value. The top level and
 // the sections of single values are written from the key table (keys.cpp), in its order; the
-// lists of entries of several types (geometry, bodies, probes) by hand below.
+// lists of entries of several types (contact, geometry, bodies, probes) by hand below.
 #include <algorithm>
 #include <ostream>
 #include <sstream>
@@ -11,6 +11,45 @@
 #include "text.hpp"
 
 namespace sisph::config {
+namespace {
+
+/// "key: value", or the comment a key's writer gives in its place.
+void write_key(std::ostream& o, std::string_view indent, const KeyEntry& e, const Scene& s) {
+  const std::string v = e.write(s);
+  o << indent;
+  if (v.starts_with('#'))
+    o << v << "\n";
+  else
+    o << last_of(e.path) << ": " << v << "\n";
+}
+
+/// A body's or a wall's contact material, when it names one.
+void write_material(std::ostream& o, std::string_view indent, const std::string& material) {
+  if (!material.empty()) o << indent << "material: " << quote(material) << "\n";
+}
+
+}  // namespace
+
+/// Nothing without contact, so that such a scene is written as before contact existed.
+void write_contact(std::ostream& o, const Scene& s) {
+  const ContactSpec& c = s.contact;
+  if (!c.enabled) return;
+  o << "contact:\n";
+  o << "  materials:\n";
+  for (const auto& m : c.materials) {
+    o << "    - name: " << quote(m.name) << "\n";
+    o << "      youngs_modulus: " << fmt(m.youngs_modulus) << "\n";
+    o << "      poisson_ratio: " << fmt(m.poisson_ratio) << "\n";
+  }
+  o << "  pairs:" << (c.pairs.empty() ? " []" : "") << "\n";
+  for (const auto& p : c.pairs) {
+    o << "    - materials: [" << quote(p.materials[0]) << ", " << quote(p.materials[1]) << "]\n";
+    o << "      friction: " << fmt(p.friction) << "\n";
+    o << "      restitution: " << fmt(p.restitution) << "\n";
+  }
+  for (const auto& k : keys())
+    if (k.write != nullptr && parent_of(k.path) == "contact") write_key(o, "  ", k, s);
+}
 
 void write_geometry(std::ostream& o, const Scene& s) {
   const int dim = s.dimension;
@@ -40,6 +79,7 @@ void write_geometry(std::ostream& o, const Scene& s) {
       o << "      open_top: " << yes_no(w.open_top) << "\n";
     }
     o << "      slip: " << fmt(w.slip) << "\n";
+    write_material(o, "      ", w.material);
     const auto& mo = w.motion;
     o << "      motion:\n";
     o << "        type: " << name_of(kMotionTypes, mo.type) << "\n";
@@ -84,6 +124,9 @@ void write_bodies(std::ostream& o, const Scene& s) {
           o << "      axis: " << name_of(kComponents, b.cylinder_axis) << "\n";
         }
         break;
+      case BodySpec::Shape::Sphere:
+        o << "      radius: " << fmt(b.radius) << "\n";
+        break;
       case BodySpec::Shape::Union:
         o << "      parts:\n";
         for (const auto& pt : b.parts)
@@ -105,6 +148,7 @@ void write_bodies(std::ostream& o, const Scene& s) {
     o << "    motion: " << name_of(kBodyMotions, b.motion) << "\n";
     o << "    layers: " << b.layers << "\n";
     o << "    slip: " << fmt(b.slip) << "\n";
+    write_material(o, "    ", b.material);
   }
 }
 
@@ -131,20 +175,6 @@ void write_probes(std::ostream& o, const Scene& s) {
     }
   }
 }
-
-namespace {
-
-/// "key: value", or the comment a key's writer gives in its place.
-void write_key(std::ostream& o, std::string_view indent, const KeyEntry& e, const Scene& s) {
-  const std::string v = e.write(s);
-  o << indent;
-  if (v.starts_with('#'))
-    o << v << "\n";
-  else
-    o << last_of(e.path) << ": " << v << "\n";
-}
-
-}  // namespace
 
 }  // namespace sisph::config
 

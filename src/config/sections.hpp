@@ -18,6 +18,11 @@ void read_boundary(const Reader& r, const MapView& root, Scene& s);
 void read_coupling(const Reader& r, const MapView& root, Scene& s);
 void read_output(const Reader& r, const MapView& root, Scene& s);
 
+// read_contact.cpp: contact materials and pairs; before geometry and bodies, whose `material` names
+// one of them (read_material: empty when not given).
+void read_contact(const Reader& r, const MapView& root, Scene& s);
+std::string read_material(const Reader& r, const MapView& m, const Scene& s);
+
 // read_geometry.cpp: fluid blocks and walls (with their motion).
 void read_geometry(const Reader& r, const MapView& root, Scene& s);
 

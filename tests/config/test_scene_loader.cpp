@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "scene_compare.hpp"
 #include "sisph/config/scene_loader.hpp"
 #include "sisph/core/error.hpp"
 
@@ -84,121 +85,6 @@ std::string error_of(F&& f) {
   return {};
 }
 
-/// Field-by-field equality (Scene has no operator==), exact for doubles: the round trip promises
-/// bit-identical values.
-void expect_same(const Scene& a, const Scene& b) {
-  EXPECT_EQ(a.name, b.name);
-  EXPECT_EQ(a.source_file, b.source_file);
-  EXPECT_EQ(a.dimension, b.dimension);
-  EXPECT_EQ(a.domain.lo, b.domain.lo);
-  EXPECT_EQ(a.domain.hi, b.domain.hi);
-  EXPECT_EQ(a.domain.periodic, b.domain.periodic);
-  EXPECT_EQ(a.domain.imbalance_tolerance, b.domain.imbalance_tolerance);
-  EXPECT_EQ(a.fluid.density, b.fluid.density);
-  EXPECT_EQ(a.fluid.viscosity, b.fluid.viscosity);
-  EXPECT_EQ(a.fluid.gravity, b.fluid.gravity);
-  EXPECT_EQ(a.fluid.turbulence, b.fluid.turbulence);
-  EXPECT_EQ(a.fluid.smagorinsky_coefficient, b.fluid.smagorinsky_coefficient);
-  EXPECT_EQ(a.particles.spacing, b.particles.spacing);
-  EXPECT_EQ(a.particles.h_factor, b.particles.h_factor);
-  EXPECT_EQ(a.particles.kernel, b.particles.kernel);
-  EXPECT_EQ(a.time.end, b.time.end);
-  EXPECT_EQ(a.time.dt, b.time.dt);
-  EXPECT_EQ(a.time.cfl, b.time.cfl);
-  EXPECT_EQ(a.time.dt_max, b.time.dt_max);
-  EXPECT_EQ(a.time.dt_min, b.time.dt_min);
-  EXPECT_EQ(a.pressure.alpha, b.pressure.alpha);
-  EXPECT_EQ(a.pressure.free_surface_threshold, b.pressure.free_surface_threshold);
-  EXPECT_EQ(a.pressure.free_surface_divergence, b.pressure.free_surface_divergence);
-  EXPECT_EQ(a.pressure.no_tension, b.pressure.no_tension);
-  EXPECT_EQ(a.pressure.gradient_correction, b.pressure.gradient_correction);
-  EXPECT_EQ(a.pressure.solver.rtol, b.pressure.solver.rtol);
-  EXPECT_EQ(a.pressure.solver.atol, b.pressure.solver.atol);
-  EXPECT_EQ(a.pressure.solver.max_iterations, b.pressure.solver.max_iterations);
-  EXPECT_EQ(a.pressure.solver.ksp_type, b.pressure.solver.ksp_type);
-  EXPECT_EQ(a.pressure.solver.pc_type, b.pressure.solver.pc_type);
-  EXPECT_EQ(a.pressure.solver.amg_reuse_steps, b.pressure.solver.amg_reuse_steps);
-  EXPECT_EQ(a.pressure.solver.smoother, b.pressure.solver.smoother);
-  EXPECT_EQ(a.shifting.enabled, b.shifting.enabled);
-  EXPECT_EQ(a.shifting.scaling, b.shifting.scaling);
-  EXPECT_EQ(a.shifting.coefficient, b.shifting.coefficient);
-  EXPECT_EQ(a.output.interval, b.output.interval);
-  EXPECT_EQ(a.output.particles, b.output.particles);
-  EXPECT_EQ(a.output.progress_every, b.output.progress_every);
-  ASSERT_EQ(a.fluid_blocks.size(), b.fluid_blocks.size());
-  for (std::size_t i = 0; i < a.fluid_blocks.size(); ++i) {
-    EXPECT_EQ(a.fluid_blocks[i].min, b.fluid_blocks[i].min) << "fluid block " << i;
-    EXPECT_EQ(a.fluid_blocks[i].max, b.fluid_blocks[i].max) << "fluid block " << i;
-    EXPECT_EQ(a.fluid_blocks[i].velocity, b.fluid_blocks[i].velocity) << "fluid block " << i;
-  }
-  ASSERT_EQ(a.walls.size(), b.walls.size());
-  for (std::size_t i = 0; i < a.walls.size(); ++i) {
-    EXPECT_EQ(a.walls[i].type, b.walls[i].type) << "wall " << i;
-    EXPECT_EQ(a.walls[i].min, b.walls[i].min) << "wall " << i;
-    EXPECT_EQ(a.walls[i].max, b.walls[i].max) << "wall " << i;
-    EXPECT_EQ(a.walls[i].layers, b.walls[i].layers) << "wall " << i;
-    EXPECT_EQ(a.walls[i].open_top, b.walls[i].open_top) << "wall " << i;
-    EXPECT_EQ(a.walls[i].slip, b.walls[i].slip) << "wall " << i;
-    EXPECT_EQ(a.walls[i].centre, b.walls[i].centre) << "wall " << i;
-    EXPECT_EQ(a.walls[i].radius, b.walls[i].radius) << "wall " << i;
-    EXPECT_EQ(a.walls[i].cylinder_axis, b.walls[i].cylinder_axis) << "wall " << i;
-    EXPECT_EQ(a.walls[i].extent, b.walls[i].extent) << "wall " << i;
-    const auto &ma = a.walls[i].motion, &mb = b.walls[i].motion;
-    EXPECT_EQ(ma.type, mb.type) << "wall " << i;
-    EXPECT_EQ(ma.velocity, mb.velocity) << "wall " << i;
-    EXPECT_EQ(ma.table, mb.table) << "wall " << i;
-    EXPECT_EQ(ma.start, mb.start) << "wall " << i;
-    EXPECT_EQ(ma.direction, mb.direction) << "wall " << i;
-    EXPECT_EQ(ma.acceleration, mb.acceleration) << "wall " << i;
-  }
-  ASSERT_EQ(a.bodies.size(), b.bodies.size());
-  for (std::size_t i = 0; i < a.bodies.size(); ++i) {
-    const auto &x = a.bodies[i], &y = b.bodies[i];
-    EXPECT_EQ(x.name, y.name);
-    EXPECT_EQ(x.shape, y.shape);
-    EXPECT_EQ(x.size, y.size);
-    EXPECT_EQ(x.radius, y.radius);
-    EXPECT_EQ(x.length, y.length);
-    EXPECT_EQ(x.cylinder_axis, y.cylinder_axis);
-    EXPECT_EQ(x.parts, y.parts);
-    EXPECT_EQ(x.density, y.density);
-    EXPECT_EQ(x.mass, y.mass);
-    EXPECT_EQ(x.position, y.position);
-    EXPECT_NEAR(x.angle, y.angle, 1e-15 * (1 + std::abs(x.angle)));
-    EXPECT_EQ(x.axis, y.axis);
-    EXPECT_EQ(x.velocity, y.velocity);
-    EXPECT_EQ(x.angular_velocity, y.angular_velocity);
-    EXPECT_EQ(x.motion, y.motion);
-    EXPECT_EQ(x.layers, y.layers);
-    EXPECT_EQ(x.slip, y.slip);
-  }
-  EXPECT_EQ(a.boundary.interpolation, b.boundary.interpolation);
-  EXPECT_EQ(a.boundary.repulsion, b.boundary.repulsion);
-  EXPECT_EQ(a.coupling.tolerance, b.coupling.tolerance);
-  EXPECT_EQ(a.coupling.max_iterations, b.coupling.max_iterations);
-  ASSERT_EQ(a.probes.size(), b.probes.size());
-  for (std::size_t i = 0; i < a.probes.size(); ++i) {
-    EXPECT_EQ(a.probes[i].name, b.probes[i].name) << "probe " << i;
-    EXPECT_EQ(a.probes[i].type, b.probes[i].type) << "probe " << i;
-    EXPECT_EQ(a.probes[i].at, b.probes[i].at) << "probe " << i;
-    EXPECT_EQ(a.probes[i].origin, b.probes[i].origin) << "probe " << i;
-    EXPECT_EQ(a.probes[i].x, b.probes[i].x) << "probe " << i;
-    EXPECT_EQ(a.probes[i].component, b.probes[i].component) << "probe " << i;
-  }
-}
-
-void expect_round_trip(const Scene& s) {
-  const std::string text = scene_to_yaml(s);
-  Scene back;
-  try {
-    back = parse_scene(text, s.source_file);
-  } catch (const InputError& e) {
-    FAIL() << "scene_to_yaml output does not parse: " << e.what() << "\n" << text;
-  }
-  expect_same(s, back);
-  EXPECT_EQ(scene_to_yaml(back), text);
-}
-
 TEST(SceneLoader, FullExampleHasEveryValueItGives) {
   const Scene s = parse_scene(docs_full_example(), "docs/full.yaml");
   EXPECT_EQ(s.name, "dambreak_full");
@@ -253,6 +139,16 @@ TEST(SceneLoader, FullExampleHasEveryValueItGives) {
   EXPECT_EQ(s.walls[1].max, (Vec3{2.1, 0.2, 0}));
   EXPECT_EQ(s.walls[0].slip, 0.65);
   EXPECT_EQ(s.walls[0].motion.type, WallMotion::Type::Fixed);
+  EXPECT_EQ(s.walls[0].material, "concrete");
+  EXPECT_EQ(s.walls[1].material, "");
+  EXPECT_TRUE(s.contact.enabled);
+  ASSERT_EQ(s.contact.materials.size(), 2U);
+  EXPECT_EQ(s.contact.materials[1].youngs_modulus, 3.0e10);
+  ASSERT_EQ(s.contact.pairs.size(), 1U);
+  EXPECT_EQ(s.contact.pairs[0].restitution, 0.8);
+  EXPECT_EQ(s.contact.default_material, "pla");
+  EXPECT_EQ(s.contact.friction, 0.1);
+  EXPECT_EQ(s.contact.penetration_limit, 0.4);
   EXPECT_EQ(s.walls[1].slip, 1.0);
   EXPECT_EQ(s.walls[1].motion.type, WallMotion::Type::Table);
   ASSERT_EQ(s.walls[1].motion.table.size(), 2U);
@@ -327,6 +223,7 @@ TEST(SceneLoader, DefaultsAreFilledIn2D) {
   ASSERT_EQ(s.fluid_blocks.size(), 1U);
   EXPECT_EQ(s.fluid_blocks[0].velocity, (Vec3{0, 0, 0}));
   EXPECT_TRUE(s.walls.empty());
+  EXPECT_FALSE(s.contact.enabled);
   EXPECT_TRUE(s.probes.empty());
   expect_round_trip(s);
 }
@@ -370,9 +267,22 @@ TEST(SceneLoader, RoundTripIsExactForAwkwardValues) {
   WallMotion table;
   table.type = WallMotion::Type::Table;
   table.table = {{0.0, 0.0, 0.0, 0.0}, {0.5, 0.1, -0.2, 1e-7}};
-  s.walls.push_back(
-      {WallSpec::Type::Tank, {0.01, 0.01, 0.01}, {0.9, 0.9, 0.9}, 7, false, 0.65, fall});
-  s.walls.push_back({WallSpec::Type::Box, {0.2, 0.2, 0.2}, {0.3, 0.3, 0.3}, 3, true, 1.0, table});
+  WallSpec tank;
+  tank.type = WallSpec::Type::Tank;
+  tank.min = {0.01, 0.01, 0.01};
+  tank.max = {0.9, 0.9, 0.9};
+  tank.layers = 7;
+  tank.open_top = false;
+  tank.slip = 0.65;
+  tank.motion = fall;
+  s.walls.push_back(tank);
+  WallSpec box;
+  box.type = WallSpec::Type::Box;
+  box.min = {0.2, 0.2, 0.2};
+  box.max = {0.3, 0.3, 0.3};
+  box.slip = 1.0;
+  box.motion = table;
+  s.walls.push_back(box);
   WallSpec post;
   post.type = WallSpec::Type::Cylinder;
   post.centre = {0.4, 1.0 / 3.0, 0.5};

@@ -1,4 +1,4 @@
-# expect: geometry.walls.0.layers: not a key of a 'cylinder' wall in 2D (it takes: type, centre, radius, slip, motion)
+# expect: geometry.walls.0.layers: not a key of a 'cylinder' wall in 2D (it takes: type, centre, radius, slip, material, motion)
 dimension: 2
 domain: {min: [0, 0], max: [1, 1]}
 particles: {spacing: 0.05}

@@ -1,0 +1,19 @@
+# expect: geometry.walls.0.material: unknown contact material 'glass'
+dimension: 2
+domain:
+  min: [-0.2, -0.2]
+  max: [1.2, 1.2]
+particles:
+  spacing: 0.05
+time:
+  end: 0.1
+contact:
+  materials:
+    - {name: pla, youngs_modulus: 5.0e9, poisson_ratio: 0.28}
+    - {name: concrete, youngs_modulus: 3.0e10, poisson_ratio: 0.2}
+geometry:
+  fluid:
+    - min: [0, 0]
+      max: [0.5, 0.5]
+  walls:
+    - {type: cylinder, centre: [0.8, 0.2], radius: 0.1, material: glass}  # <- error

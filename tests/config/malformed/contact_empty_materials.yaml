@@ -1,0 +1,15 @@
+# expect: contact.materials: at least one contact material is required
+dimension: 2
+domain:
+  min: [-0.2, -0.2]
+  max: [1.2, 1.2]
+particles:
+  spacing: 0.05
+time:
+  end: 0.1
+contact:
+  materials: []  # <- error
+geometry:
+  fluid:
+    - min: [0, 0]
+      max: [0.5, 0.5]

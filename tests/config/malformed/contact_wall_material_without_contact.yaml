@@ -1,0 +1,18 @@
+# expect: geometry.walls.0.material: contact is not enabled
+dimension: 2
+domain:
+  min: [-0.2, -0.2]
+  max: [1.2, 1.2]
+particles:
+  spacing: 0.05
+time:
+  end: 0.1
+geometry:
+  fluid:
+    - min: [0, 0]
+      max: [0.5, 0.5]
+  walls:
+    - type: box
+      min: [0.6, 0]
+      max: [0.7, 0.1]
+      material: pla  # <- error
