@@ -301,10 +301,19 @@ void ContactLoad<D>::hit_force(std::span<const rigid::RigidBody<D>> bodies, int 
   apply(bodies, a, hit.c, f, stiffness, n, load);
   auto& pen = trial_pen_[static_cast<std::size_t>(a)];
   pen = std::max(pen, delta);
+  auto deepest = [&](int b, int solid) {
+    Report& r = report_[static_cast<std::size_t>(b)];
+    if (delta > r.depth) {
+      r.depth = delta;
+      r.solid = solid;
+    }
+  };
+  deepest(a, other.solid);
   if (other.body >= 0) {
     apply(bodies, other.body, hit.c, -f, stiffness, n, load);
     auto& pb = trial_pen_[static_cast<std::size_t>(other.body)];
     pb = std::max(pb, delta);
+    deepest(other.body, static_cast<int>(walls_.size()) + a);
   }
 }
 

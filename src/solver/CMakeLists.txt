@@ -1,8 +1,8 @@
 sisph_module(solver SOURCES setup.cpp body_coupling.cpp load_update.cpp simulation_detail.cpp simulation_2d.cpp simulation_3d.cpp
-    recorder.cpp summary.cpp stages/plan.cpp stages/predictor.cpp stages/pressure.cpp
+    body_contact.cpp recorder.cpp summary.cpp stages/plan.cpp stages/predictor.cpp stages/pressure.cpp
     stages/corrector.cpp stages/body_stages.cpp
   DEPENDS sisph::core sisph::scene sisph::domain sisph::boundary sisph::ppe sisph::sph sisph::io
-          sisph::rigid
+          sisph::rigid sisph::contact
   PRIVATE_DEPENDS PkgConfig::PETSC nlohmann_json::nlohmann_json)
 target_compile_definitions(sisph_solver PRIVATE SISPH_VERSION="${PROJECT_VERSION}")
 # The git commit for provenance in summary.json, taken at every build (not at configure time,

@@ -225,6 +225,10 @@ std::vector<double> BodyCoupling<D>::pack() const {
     out.push_back(angle_[b].last_sample());
   }
   update_.pack(out);
+  if (state_load_ != nullptr) {
+    const auto history = state_load_->pack();
+    out.insert(out.end(), history.begin(), history.end());
+  }
   return out;
 }
 
@@ -256,7 +260,14 @@ void BodyCoupling<D>::unpack(const std::vector<double>& state) {
     angle_[b].resume(s[0], s[1]);
     s += 2;
   }
-  update_.unpack(s, state.data() + state.size(), load_.size());
+  const double* end = state.data() + state.size();
+  update_.unpack(s, end, load_.size());
+  // The state load's history follows (none in a checkpoint written without one: it starts
+  // afresh).
+  if (state_load_ != nullptr && s != end)
+    state_load_->unpack(std::span<const double>(s, static_cast<std::size_t>(end - s)));
+  else if (state_load_ == nullptr && s != end)
+    throw InputError("checkpoint: its rigid-body state does not match the scene's bodies");
   trial_ = bodies_;
 }
 

@@ -83,7 +83,7 @@ void LoadUpdate::unpack(const double*& s, const double* end, std::size_t n) {
   const bool whole =
       count >= 0.0 && count <= 2.0 * static_cast<double>(n) && count == std::floor(count);
   const auto columns = whole ? static_cast<std::size_t>(count) : std::size_t{0};
-  if (!whole || static_cast<std::size_t>(end - s) != 2 + 2 * n * columns)
+  if (!whole || static_cast<std::size_t>(end - s) < 2 + 2 * n * columns)
     throw InputError("checkpoint: its rigid-body state does not match the scene's bodies");
   omega_ = *s++;
   ++s;  // the number of secants

@@ -100,10 +100,17 @@ void Recorder<D>::record() {
   row.insert(row.end(), vals.begin(), vals.end());
   probes_csv_.row(row);
   if (r.coupling.size() == 0) return;
-  if (!bodies_csv_.is_open())
-    bodies_csv_ = CsvWriter(r.options.out_dir / "bodies.csv", body_csv_columns<D>());
-  for (std::size_t b = 0; b < r.coupling.size(); ++b)
-    bodies_csv_.row(body_csv_row(r.coupling, b, r.t));
+  if (!bodies_csv_.is_open()) {
+    auto cols = body_csv_columns<D>();
+    if (r.contact != nullptr)
+      for (auto& c : contact_csv_columns<D>()) cols.push_back(std::move(c));
+    bodies_csv_ = CsvWriter(r.options.out_dir / "bodies.csv", cols);
+  }
+  for (std::size_t b = 0; b < r.coupling.size(); ++b) {
+    auto row = body_csv_row(r.coupling, b, r.t);
+    if (r.contact != nullptr) append_contact_csv(r.contact->load(), b, row);
+    bodies_csv_.row(row);
+  }
 }
 
 template <int D>

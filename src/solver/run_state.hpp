@@ -6,6 +6,7 @@
 #include <memory>
 #include <vector>
 
+#include "body_contact.hpp"
 #include "sisph/domain/domain.hpp"
 #include "step_state.hpp"
 
@@ -26,6 +27,8 @@ struct RunState {
   PpeCounters& ppe_counters;
   BoundaryCounts& boundary_counts;
   PhaseTimes& times;
+  const BodyContact<D>* contact = nullptr;  ///< scene `contact:`, else none
+  ContactCounters contact_counters{};
   double t = 0.0, dt = 0.0;
   long nstep = 0;
   long cfl_violations = 0;

@@ -217,6 +217,8 @@ rigid::Shape<D> body_shape(const BodySpec& b) {
       return rigid::BoxShape<D>{0.5 * to_vec<D>(b.size)};
     case BodySpec::Shape::Cylinder:
       return rigid::CylinderShape<D>{b.radius, b.length, b.cylinder_axis};
+    case BodySpec::Shape::Sphere:
+      return rigid::SphereShape<D>{b.radius};
     case BodySpec::Shape::Union: {
       std::vector<rigid::BoxPart<D>> parts;
       for (const auto& p : b.parts)

@@ -69,6 +69,7 @@ struct Simulation<D>::Impl {
   PpeCounters ppe_counters;
   BoundaryCounts boundary_counts;
   PhaseTimes times;
+  std::unique_ptr<BodyContact<D>> contact;  ///< scene `contact:` with bodies, else none
   RunState<D> run_state;
   Recorder<D> recorder;
   StepState<D> state;
@@ -122,6 +123,13 @@ struct Simulation<D>::Impl {
               .times = times},
         stages(stages::plan<D>(scene)) {
     halo_widths = halo_width();
+    if (scene.contact.enabled && coupling.size() > 0) {
+      contact = std::make_unique<BodyContact<D>>(scene, walls0, coupling.bodies(), times);
+      coupling.set_state_load(contact.get());
+      state.contact = contact.get();
+      state.contact_counters = &run_state.contact_counters;
+      run_state.contact = contact.get();
+    }
     recorder.on_checkpoint = [this] {
       x_migrated.clear();
       ppe.discard_preconditioner();
@@ -379,6 +387,10 @@ void Simulation<D>::write_summary() {
 template <int D>
 void Simulation<D>::write_checkpoint(const std::filesystem::path& file, const std::string& reason) {
   impl_->recorder.save_checkpoint(file, reason);
+}
+template <int D>
+const ContactCounters& Simulation<D>::contact_counters() const {
+  return impl_->run_state.contact_counters;
 }
 template <int D>
 long Simulation<D>::cfl_violations() const {

@@ -24,6 +24,9 @@
 
 namespace sisph {
 
+template <int D>
+class BodyContact;
+
 /// What the discretisation fixes for the whole run.
 template <int D>
 struct RunConstants {
@@ -67,6 +70,8 @@ struct StepState {
   PpeCounters& ppe_counters;
   BoundaryCounts& boundary_counts;
   PhaseTimes& times;
+  BodyContact<D>* contact = nullptr;  ///< scene `contact:`, else none
+  ContactCounters* contact_counters = nullptr;
 
   // ---- The step's clock ----
   double t = 0.0, dt = 0.0;

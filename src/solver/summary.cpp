@@ -33,6 +33,7 @@ void Recorder<D>::write_summary() {
                                                              {"corrector", tm.corrector},
                                                              {"shifting", tm.shifting},
                                                              {"bodies", tm.bodies},
+                                                             {"contact", tm.contact},
                                                              {"guards", tm.guards},
                                                              {"probes", tm.probes},
                                                              {"output", tm.output}})
@@ -76,6 +77,15 @@ void Recorder<D>::write_summary() {
     j["bodies"] = {{"count", r.coupling.size()},
                    {"coupling_iterations_max", r.coupling.max_iterations_seen()},
                    {"unconverged_steps", r.coupling.unconverged_steps()}};
+  if (r.contact != nullptr) {
+    const auto& cc = r.contact_counters;
+    j["contact"] = {
+        {"max_penetration", cc.max_penetration},
+        {"max_penetration_over_spacing", cc.max_penetration / r.c.d0},
+        {"substeps_mean",
+         cc.steps > 0 ? static_cast<double>(cc.substeps) / static_cast<double>(cc.steps) : 0.0},
+        {"substeps_max", cc.substeps_max}};
+  }
   if (!restarted_from_.empty()) j["restarted_from"] = restarted_from_.string();
   j["provenance"] = {{"version", SISPH_VERSION},
                      {"git_commit", detail::git_commit()},

@@ -227,6 +227,49 @@ TEST(Checkpoint, RestartWithABodyContinuesBitwise) {
   }
 }
 
+// The girder resting on its pier through the contact model (inputs/girder_on_pier_2d.yaml): 30
+// steps + checkpoint + restart + 30 steps equal 60 steps straight, the contact's tangential
+// history included; and a checkpoint of a run without that history (a body state of the size an
+// older file has) still loads, the history starting afresh.
+TEST(Checkpoint, RestartMidContactContinuesBitwise) {
+  const Scene scene =
+      load_scene(std::string(SISPH_SOURCE_DIR) + "/inputs/girder_on_pier_2d.yaml", {});
+  const int rank = comm_rank(MPI_COMM_WORLD);
+  test::SharedTempDir dir(MPI_COMM_WORLD);
+  const auto file = dir.path() / "checkpoint.h5";
+  Simulation<2> straight(MPI_COMM_WORLD, scene, kQuiet);
+  for (int s = 0; s < 60; ++s) straight.step();
+  std::vector<double> mid;
+  {
+    Simulation<2> first(MPI_COMM_WORLD, scene, kQuiet);
+    for (int s = 0; s < 30; ++s) first.step();
+    first.write_checkpoint(file, "test");
+    mid = first.bodies().pack();
+  }
+  Simulation<2> cont(MPI_COMM_WORLD, scene, kQuiet, file);
+  EXPECT_EQ(cont.bodies().pack(), mid);
+  for (int s = 0; s < 30; ++s) cont.step();
+  EXPECT_EQ(straight.bodies().pack(), cont.bodies().pack());
+  EXPECT_GT(straight.contact_counters().max_penetration, 0.0);  // in contact all along
+  const State ref = gather(MPI_COMM_WORLD, straight.particles());
+  const State got = gather(MPI_COMM_WORLD, cont.particles());
+  if (rank == 0) {
+    ASSERT_EQ(got.size(), ref.size());
+    EXPECT_EQ(worst_relative(ref, got), 0.0);
+  }
+  // A checkpoint written without contact (no history after the coupling's state, as before
+  // contact existed) continues with contact, the history starting afresh.
+  Scene without = scene;
+  without.contact = ContactSpec{};
+  for (auto& b : without.bodies) b.material.clear();
+  for (auto& w : without.walls) w.material.clear();
+  const auto old_file = dir.path() / "without_contact.h5";
+  Simulation<2>(MPI_COMM_WORLD, without, kQuiet).write_checkpoint(old_file, "test");
+  Simulation<2> resumed(MPI_COMM_WORLD, scene, kQuiet, old_file);
+  for (int s = 0; s < 5; ++s) resumed.step();
+  EXPECT_GT(resumed.contact_counters().max_penetration, 0.0);
+}
+
 // The floating box again, restarted at another rank count (half this one; registered at 2 and
 // 4 ranks), released above its draft and turning: over 100 steps after the checkpoint the
 // continuation's body stays within 0.05 d0 and 0.1 degrees of the straight run (measured 0.0012

@@ -102,6 +102,8 @@ TEST(LoadUpdate, PackUnpackContinuesBitForBit) {
   bad[1] = 2.5;  // not a whole secant count
   s = bad.data();
   EXPECT_ANY_THROW(b.unpack(s, bad.data() + bad.size(), 3));
+  s = packed.data();  // short
+  EXPECT_ANY_THROW(b.unpack(s, packed.data() + packed.size() - 1, 3));
 }
 
 }  // namespace

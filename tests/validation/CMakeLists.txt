@@ -96,3 +96,9 @@ foreach(entry test_hydrostatic_layer_3d:120 test_bodies_np2:60 test_hydrostatic:
   list(GET pair 1 cost)
   set_tests_properties(${name} PROPERTIES COST ${cost})
 endforeach()
+# Contact in water: a girder resting on its pier (2 ranks), a falling block landing (1 rank).
+sisph_test(NAME test_contact_water SOURCES test_contact_water.cpp LIBS sisph::config sisph::solver
+           RANKS 2 LABELS validation TIMEOUT 900 ARGS --gtest_filter=*Girder*)
+add_test(NAME test_contact_landing COMMAND $<TARGET_FILE:test_contact_water>
+                                           --gtest_filter=*FallingBlock*)
+set_tests_properties(test_contact_landing PROPERTIES LABELS validation TIMEOUT 900)

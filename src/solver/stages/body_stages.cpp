@@ -1,6 +1,7 @@
 // The rigid bodies' stages of the step (docs/rigid-bodies.md, "Coupling to the fluid").
 #include <limits>
 
+#include "../body_contact.hpp"
 #include "../surfaces.hpp"
 #include "sisph/boundary/wall_pressure.hpp"
 #include "stages.hpp"
@@ -57,10 +58,14 @@ void BodiesClear<D>::run(StepState<D>& s) {
     const auto own = static_cast<std::size_t>(P.tag[i]);
     if (s.scene.bodies[own].motion == BodySpec::Motion::Fixed) continue;  // a pier on the floor
     int hit = -1;
+    // Contact solids are the contact guard's.
+    auto guarded = [&](std::size_t solid) {
+      return s.contact == nullptr || !s.contact->handles(solid);
+    };
     for (std::size_t sh = 0; sh < w.shapes.size() && hit < 0; ++sh)
-      if (w.shapes[sh].inside_solid(P.x[i], eps)) hit = static_cast<int>(sh);
+      if (guarded(sh) && w.shapes[sh].inside_solid(P.x[i], eps)) hit = static_cast<int>(sh);
     for (std::size_t b = 0; b < w.bodies.size() && hit < 0; ++b)
-      if (b != own && w.bodies[b].signed_distance(P.x[i]) < -eps)
+      if (b != own && guarded(w.shapes.size() + b) && w.bodies[b].signed_distance(P.x[i]) < -eps)
         hit = static_cast<int>(w.shapes.size() + b);
     if (hit >= 0) {
       bad = P.gid[i];
@@ -79,15 +84,40 @@ void BodiesClear<D>::run(StepState<D>& s) {
          << "'";
     os << " (its particle " << P.gid[at] << " at x = [";
     for (int a = 0; a < D; ++a) os << (a ? ", " : "") << P.x[at][a];
-    os << "] is within " << -eps
-       << " m of that solid); sisph has no contact model yet, so "
-          "bodies must not touch walls or each other";
+    os << "] is within " << -eps << " m of that solid); "
+       << (s.contact == nullptr
+               ? "without a contact block (contact:) bodies must not touch walls or each other"
+               : "a moving wall is no contact solid");
     return os.str();
   });
   if (what.empty()) return;
   throw detail::StopError(what + ", " + s.where());
 }
 
+template <int D>
+void ContactGuard<D>::run(StepState<D>& s) {
+  const auto& c = s.contact->load();
+  auto& cc = *s.contact_counters;
+  const long substeps = s.coupling.last_substeps();
+  ++cc.steps;
+  cc.substeps += substeps;
+  cc.substeps_max = std::max(cc.substeps_max, substeps);
+  const double limit = s.scene.contact.penetration_limit * s.c.d0;
+  for (std::size_t b = 0; b < s.coupling.size(); ++b) {
+    cc.max_penetration = std::max(cc.max_penetration, c.max_penetration(b));
+    if (c.depth(b) <= limit) continue;
+    std::ostringstream os;
+    os << "body '" << s.scene.bodies[b].name << "' is " << c.depth(b) << " m ("
+       << c.depth(b) / s.c.d0 << " d0) inside " << s.contact->solid_name(c.deepest_solid(b))
+       << ", deeper than contact.penetration_limit " << s.scene.contact.penetration_limit
+       << " d0 (a stiffer material or a shorter contact.substep_fraction keeps it out), "
+       << s.where();
+    throw detail::StopError(os.str());
+  }
+}
+
+template struct ContactGuard<2>;
+template struct ContactGuard<3>;
 template struct BodyTrial<2>;
 template struct BodyTrial<3>;
 template struct BodyLoads<2>;

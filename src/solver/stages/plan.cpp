@@ -28,6 +28,7 @@ Stages<D> plan(const Scene& scene) {
   add(scene.shifting.enabled, std::make_unique<Shifting<D>>());
   add(bodies, std::make_unique<BodyEnd<D>>());
   add(true, std::make_unique<FluidGuards<D>>());
+  add(bodies && scene.contact.enabled, std::make_unique<ContactGuard<D>>());
   add(bodies, std::make_unique<BodiesClear<D>>());
   return list;
 }

@@ -118,7 +118,16 @@ struct FluidGuards final : Stage<D> {
   FluidGuards() : Stage<D>("Fluid guards", &PhaseTimes::guards) {}
   void run(StepState<D>& s) override;
 };
-/// Guard without contact: a moving body within a spacing of another solid stops the run
+/// Contact (scene `contact:`): the sub-steps of the step counted, and a body deeper than
+/// contact.penetration_limit d0 inside another solid stops the run with the pair named
+/// (body_stages.cpp).
+template <int D>
+struct ContactGuard final : Stage<D> {
+  ContactGuard() : Stage<D>("Contact guard", &PhaseTimes::guards) {}
+  void run(StepState<D>& s) override;
+};
+/// Guard for the solids without contact: a moving body within a spacing of a wall or body that
+/// is no contact solid (every one without `contact:`, a moving wall with it) stops the run
 /// (body_stages.cpp).
 template <int D>
 struct BodiesClear final : Stage<D> {

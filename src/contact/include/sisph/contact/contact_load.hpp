@@ -105,6 +105,11 @@ class ContactLoad final : public rigid::StateLoad<D> {
     return report_[b].torque;
   }
   [[nodiscard]] int active_points(std::size_t b) const { return report_[b].active; }
+  /// At the last evaluation: the deepest penetration of body b (m) and the solid it is in (wall
+  /// index, or the number of walls + body index; -1 when none).
+  [[nodiscard]] double depth(std::size_t b) const { return report_[b].depth; }
+  [[nodiscard]] int deepest_solid(std::size_t b) const { return report_[b].solid; }
+  [[nodiscard]] std::size_t wall_count() const { return walls_.size(); }
   /// Largest penetration of a contact point of body b seen in the committed steps (m).
   [[nodiscard]] double max_penetration(std::size_t b) const { return max_pen_[b]; }
   [[nodiscard]] const std::vector<Probe<D>>& probes(std::size_t b) const { return probes_[b]; }
@@ -123,6 +128,8 @@ class ContactLoad final : public rigid::StateLoad<D> {
     rigid::AngularVec<D> torque{};
     int active = 0;
     double stiffness = 0.0, rot_stiffness = 0.0;  ///< sums of S and S |r x n|^2
+    double depth = 0.0;                           ///< the deepest point's penetration
+    int solid = -1;  ///< what it is in: wall index, or walls + body index; -1 none
   };
   /// What the other solid is at a probe.
   struct Target {

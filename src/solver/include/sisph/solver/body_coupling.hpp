@@ -38,6 +38,7 @@ class BodyCoupling {
   [[nodiscard]] std::size_t size() const { return bodies_.size(); }
   [[nodiscard]] bool any_free() const { return any_free_; }
   [[nodiscard]] const rigid::RigidBody<D>& body(std::size_t b) const { return bodies_[b]; }
+  [[nodiscard]] std::span<const rigid::RigidBody<D>> bodies() const { return bodies_; }
 
   /// A load that depends on the bodies' state (contact), integrated with them in sub-steps of
   /// every trial motion (rigid/state_load.hpp); nullptr: none. Not owned.

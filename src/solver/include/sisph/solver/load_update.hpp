@@ -25,8 +25,9 @@ class LoadUpdate {
 
   /// Appends the state a continuation needs (relaxation, secants) to out.
   void pack(std::vector<double>& out) const;
-  /// Reads what pack wrote for n unknowns from s (advanced past it); throws InputError when the
-  /// secant count is not a whole number of at most 2 n or the data is short (`end` bounds s).
+  /// Reads what pack wrote for n unknowns from s (advanced past it, to what follows); throws
+  /// InputError when the secant count is not a whole number of at most 2 n or the data is short
+  /// (`end` bounds s).
   void unpack(const double*& s, const double* end, std::size_t n);
 
  private:

@@ -27,7 +27,7 @@ struct RunOptions {
 struct PhaseTimes {
   double neighbours = 0, halo = 0, predictor = 0, free_surface = 0, wall_rows = 0, ppe_rows = 0,
          films = 0, ppe_assembly = 0, ppe_setup = 0, ppe_solve = 0, corrector = 0, shifting = 0,
-         bodies = 0, guards = 0, probes = 0, output = 0;
+         bodies = 0, contact = 0, guards = 0, probes = 0, output = 0;
 };
 
 /// Fluid particles found where they must never be, counted after every step (all ranks).
@@ -37,6 +37,13 @@ struct BoundaryCounts {
   long last_fluid_in_walls = 0;        ///< at the last step
   long fluid_outside_domain_max = 0;   ///< most outside a non-periodic side at one step
   long markers_in_solid_max = 0;       ///< most virtual markers inside another wall at one step
+};
+
+/// Contact (scene `contact:`) over the run: sub-steps of the bodies' motion and the deepest
+/// penetration of a body into another solid.
+struct ContactCounters {
+  long steps = 0, substeps = 0, substeps_max = 0;
+  double max_penetration = 0.0;  ///< m
 };
 
 template <int D>
@@ -72,6 +79,8 @@ class Simulation {
   [[nodiscard]] const BoundaryCounts& boundary_counts() const;
   /// The rigid bodies: their state, hydrodynamic load of the last step, angle, iterations.
   [[nodiscard]] const BodyCoupling<D>& bodies() const;
+  /// Contact's sub-steps and penetration so far (all zero without contact).
+  [[nodiscard]] const ContactCounters& contact_counters() const;
   /// PPE iterations of every step so far.
   [[nodiscard]] const std::vector<int>& ppe_iterations() const;
   /// Solves so far that set the PPE preconditioner up (fewer than the steps with
