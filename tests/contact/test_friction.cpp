@@ -75,18 +75,22 @@ TEST(ContactFriction, BlockSlidesDownAnInclineAtCoulombAcceleration) {
     const double expect = kG * (std::sin(th) - mu * std::cos(th));
     const Slide s2 = incline<2>(theta, mu, 1.3);
     std::cout << "2D, mu = " << mu << ": a = " << s2.acceleration << " (Coulomb " << expect
-              << ")\n";
+              << ", relative difference " << s2.acceleration / expect - 1.0 << ")\n";
     EXPECT_NEAR(s2.acceleration / expect, 1.0, 0.01);
   }
   const Slide s3 = incline<3>(25.0, 0.3, 1.3);
   const double th = 25.0 * std::numbers::pi / 180.0;
   const double expect = kG * (std::sin(th) - 0.3 * std::cos(th));
-  std::cout << "3D, mu = 0.3: a = " << s3.acceleration << " (Coulomb " << expect << ")\n";
+  std::cout << "3D, mu = 0.3: a = " << s3.acceleration << " (Coulomb " << expect
+            << ", relative difference " << s3.acceleration / expect - 1.0 << ")\n";
   EXPECT_NEAR(s3.acceleration / expect, 1.0, 0.01);
 }
 
 TEST(ContactFriction, FreeSlidingWithoutFriction) {
   const Slide s = incline<2>(20.0, 0.0, 1.3);
+  const double free_fall = kG * std::sin(20.0 * std::numbers::pi / 180.0);
+  std::cout << "2D, mu = 0, theta = 20: a = " << s.acceleration << " (g sin theta " << free_fall
+            << ", relative difference " << s.acceleration / free_fall - 1.0 << ")\n";
   EXPECT_NEAR(s.acceleration / (kG * std::sin(20.0 * std::numbers::pi / 180.0)), 1.0, 1e-3);
 }
 

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <numbers>
@@ -79,4 +80,16 @@ TEST(ContactOblique, TangentialRestitutionFollowsKharaz2001From30To60Degrees) {
     }
   }
   EXPECT_EQ(checked, 4);
+  // The model curve for postprocess/plot_oblique_impact.py: angle_deg, et_model every degree from
+  // 1 to 85, written only when SISPH_OBLIQUE_CSV names a file.
+  const char* csv = std::getenv("SISPH_OBLIQUE_CSV");
+  if (csv != nullptr && *csv != '\0') {
+    std::ofstream out(csv);
+    ASSERT_TRUE(out.good()) << "cannot write " << csv;
+    out << "angle_deg,et_model\n";
+    out.precision(10);
+    for (int angle = 1; angle <= 85; ++angle)
+      out << angle << "," << tangential_restitution(static_cast<double>(angle)) << "\n";
+    std::cout << "model curve written to " << csv << "\n";
+  }
 }
