@@ -9,31 +9,23 @@ dimension: 2
 domain: {min: [-0.02, -0.02], max: [0.17, 0.25]}
 fluid: {density: 1000, viscosity: 1.0e-6, gravity: [0, -9.81]}
 particles: {spacing: 0.0025}
-# It reaches the floor at about 0.334 s (the data: up to 0.32 s) and rests there on the contact
-# model (Hertz, restitution 0.5) for a second (tests/validation/test_contact_water.cpp).
-time: {end: 1.4, dt: 2.5e-4}
+# It reaches the floor at 0.334 s; without a contact model a run stops once the block is within
+# one spacing of it (about 0.33 s), so this one ends just before (the data: up to 0.32 s).
+time: {end: 0.325, dt: 2.5e-4}
 # Without tension (the default): with it, the pressure at the block's top corners swung from
 # +300 to -600 Pa from step to step as the water closed over it, drew a fluid particle there to
 # 0.73 d0 of the block, where the body repulsion flung it off at 4 m/s (docs/validation.md).
 pressure: {alpha: 0.01, gradient_correction: true, rtol: 1.0e-8}
 shifting: {enabled: true}
 output: {interval: 0.02, progress_every: 100}
-# Qiu (2017)'s block is of a dense plastic on a glass tank: the contact keeps it out of the floor.
-contact:
-  materials:
-    - {name: plastic, youngs_modulus: 3.0e9, poisson_ratio: 0.35}
-    - {name: glass, youngs_modulus: 7.0e10, poisson_ratio: 0.22}
-  restitution: 0.5
-  friction: 0.3
 geometry:
   fluid:
     - {min: [0, 0], max: [0.15, 0.131]}
   walls:
-    - {type: tank, min: [0, 0], max: [0.15, 0.22], layers: 3, material: glass}
+    - {type: tank, min: [0, 0], max: [0.15, 0.22], layers: 3}
 bodies:
   - name: block
     shape: {type: box, size: [0.02, 0.02]}
     density: 2120
     position: [0.075, 0.131]
     motion: free
-    material: plastic

@@ -1,6 +1,7 @@
 # The girder of girder_on_pier_2d.yaml in a flume 0.2 m wide with glass side walls: a PLA girder
-# (1161 kg/m^3, 0.16 m x 0.19 m x 0.04 m, 5 mm from each glass wall) resting on a fixed pier that
-# spans the flume, in still water up to its mid-height. Contact: E = 5e9 Pa, nu = 0.28,
+# (1161 kg/m^3, 0.16 m x 0.16 m x 0.04 m, 2 cm from each glass wall) resting on a fixed pier that
+# spans the flume, above still water 0.1 m deep (the pier is 0.12 m high): the state before a
+# surge arrives. Contact: E = 5e9 Pa, nu = 0.28,
 # restitution 0.8, friction 0.05 girder–pier and 0.0 girder–glass (the source paper's values).
 # It must stay put (tests/validation/test_contact_water.cpp runs it at 2 ranks for a short time;
 # the long tier to its end).
@@ -21,7 +22,7 @@ contact:
     - {materials: [pla, glass], friction: 0.0, restitution: 0.8}
 geometry:
   fluid:
-    - {min: [0, 0, 0], max: [0.6, 0.2, 0.14]}
+    - {min: [0, 0, 0], max: [0.6, 0.2, 0.1]}
   walls:
     - {type: tank, min: [0, 0, 0], max: [0.6, 0.2, 0.4], layers: 3, material: glass}
 bodies:
@@ -32,7 +33,7 @@ bodies:
     motion: fixed
     material: pla
   - name: girder
-    shape: {type: box, size: [0.16, 0.19, 0.04]}
+    shape: {type: box, size: [0.16, 0.16, 0.04]}
     density: 1161
     position: [0.3, 0.1, 0.14]
     motion: free

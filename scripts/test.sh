@@ -17,8 +17,11 @@ if [ "${SISPH_SANITIZE:-0}" = 1 ]; then
   # another rank count (the accuracy of long runs, not new code paths: ten times slower under the
   # sanitizers), are left to the main build; the 1- and 2-rank runs of the others already take the
   # halo, migration, re-partition and checkpoint paths through the sanitizers. GTEST_FILTER is
-  # the default filter of every test run without --gtest_filter of its own.
-  GTEST_FILTER="-RankInvariance.FullRunFrontAndPressure:Checkpoint.RestartAtAnotherRankCount*" \
+  # the default filter of every test run without --gtest_filter of its own. The dry contact's
+  # long integrations (a girder resting 2.5 s, the incline, 1000 collisions: seconds in the main
+  # build, minutes here) are the main build's too; the sanitizers see the same contact code in
+  # the impacts, the oblique impact and the history tests.
+  GTEST_FILTER="-RankInvariance.FullRunFrontAndPressure:Checkpoint.RestartAtAnotherRankCount*:ContactResting.*:ContactFriction.*:ContactEnergy.*" \
     ASAN_OPTIONS=detect_leaks=0 ctest --output-on-failure -j "$(nproc)" -L "unit|mpi" \
     -E "^test_(rank_invariance|checkpoint)_np4$"
   exit 0

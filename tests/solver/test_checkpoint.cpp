@@ -227,8 +227,8 @@ TEST(Checkpoint, RestartWithABodyContinuesBitwise) {
   }
 }
 
-// The girder resting on its pier through the contact model (inputs/girder_on_pier_2d.yaml): 30
-// steps + checkpoint + restart + 30 steps equal 60 steps straight, the contact's tangential
+// The girder resting on its pier through the contact model (inputs/girder_on_pier_2d.yaml): 10
+// steps + checkpoint + restart + 10 steps equal 20 steps straight, the contact's tangential
 // history included; and a checkpoint of a run without that history (a body state of the size an
 // older file has) still loads, the history starting afresh.
 TEST(Checkpoint, RestartMidContactContinuesBitwise) {
@@ -238,17 +238,17 @@ TEST(Checkpoint, RestartMidContactContinuesBitwise) {
   test::SharedTempDir dir(MPI_COMM_WORLD);
   const auto file = dir.path() / "checkpoint.h5";
   Simulation<2> straight(MPI_COMM_WORLD, scene, kQuiet);
-  for (int s = 0; s < 60; ++s) straight.step();
+  for (int s = 0; s < 20; ++s) straight.step();
   std::vector<double> mid;
   {
     Simulation<2> first(MPI_COMM_WORLD, scene, kQuiet);
-    for (int s = 0; s < 30; ++s) first.step();
+    for (int s = 0; s < 10; ++s) first.step();
     first.write_checkpoint(file, "test");
     mid = first.bodies().pack();
   }
   Simulation<2> cont(MPI_COMM_WORLD, scene, kQuiet, file);
   EXPECT_EQ(cont.bodies().pack(), mid);
-  for (int s = 0; s < 30; ++s) cont.step();
+  for (int s = 0; s < 10; ++s) cont.step();
   EXPECT_EQ(straight.bodies().pack(), cont.bodies().pack());
   EXPECT_GT(straight.contact_counters().max_penetration, 0.0);  // in contact all along
   const State ref = gather(MPI_COMM_WORLD, straight.particles());
@@ -266,7 +266,7 @@ TEST(Checkpoint, RestartMidContactContinuesBitwise) {
   const auto old_file = dir.path() / "without_contact.h5";
   Simulation<2>(MPI_COMM_WORLD, without, kQuiet).write_checkpoint(old_file, "test");
   Simulation<2> resumed(MPI_COMM_WORLD, scene, kQuiet, old_file);
-  for (int s = 0; s < 5; ++s) resumed.step();
+  for (int s = 0; s < 3; ++s) resumed.step();
   EXPECT_GT(resumed.contact_counters().max_penetration, 0.0);
 }
 

@@ -96,9 +96,25 @@ foreach(entry test_hydrostatic_layer_3d:120 test_bodies_np2:60 test_hydrostatic:
   list(GET pair 1 cost)
   set_tests_properties(${name} PROPERTIES COST ${cost})
 endforeach()
-# Contact in water: a girder resting on its pier (2 ranks), a falling block landing (1 rank).
+# Contact in water: a girder resting on its pier, 2D for 2 s and 3D for 0.1 s (2 ranks).
 sisph_test(NAME test_contact_water SOURCES test_contact_water.cpp LIBS sisph::config sisph::solver
-           RANKS 2 LABELS validation TIMEOUT 900 ARGS --gtest_filter=*Girder*)
-add_test(NAME test_contact_landing COMMAND $<TARGET_FILE:test_contact_water>
-                                           --gtest_filter=*FallingBlock*)
-set_tests_properties(test_contact_landing PROPERTIES LABELS validation TIMEOUT 900)
+           RANKS 2 LABELS validation TIMEOUT 900)
+# Every shipped scene runs at 1, 2 and 4 ranks: in the suite for its first 5 ms (mpi), in the
+# long tier to its end time at the shipped resolution (long).
+file(GLOB shipped_scenes ${CMAKE_SOURCE_DIR}/inputs/*.yaml)
+foreach(scene_file ${shipped_scenes})
+  get_filename_component(scene_name ${scene_file} NAME_WE)
+  foreach(np 1 2 4)
+    set(run sh ${CMAKE_CURRENT_SOURCE_DIR}/run_scene.sh $<TARGET_FILE:sisph>
+            "${MPIEXEC_EXECUTABLE} --oversubscribe" ${np} ${scene_file})
+    add_test(NAME scene_${scene_name}_np${np}
+             COMMAND ${run} ${CMAKE_BINARY_DIR}/scenes/${scene_name}_np${np} 0.005)
+    set_tests_properties(scene_${scene_name}_np${np} PROPERTIES LABELS mpi PROCESSORS ${np}
+                         TIMEOUT 600 ENVIRONMENT "OMPI_MCA_rmaps_base_oversubscribe=1")
+    add_test(NAME scene_${scene_name}_np${np}_full
+             COMMAND ${run} ${CMAKE_BINARY_DIR}/scenes/${scene_name}_np${np}_full)
+    set_tests_properties(scene_${scene_name}_np${np}_full PROPERTIES LABELS long
+                         PROCESSORS ${np} TIMEOUT 7200
+                         ENVIRONMENT "OMPI_MCA_rmaps_base_oversubscribe=1")
+  endforeach()
+endforeach()

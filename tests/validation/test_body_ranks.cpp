@@ -39,7 +39,7 @@ struct Spread {
 };
 
 std::vector<Sample> run(MPI_Comm comm, const Scene& s, long* differing_steps,
-                        Spread* spread = nullptr) {
+                        Spread* spread = nullptr, std::size_t body = 0) {
   Simulation<2> sim(comm, s, kQuiet);
   std::vector<Sample> out;
   while (sim.time() < s.time.end - 1e-9) {
@@ -58,9 +58,9 @@ std::vector<Sample> run(MPI_Comm comm, const Scene& s, long* differing_steps,
       spread->most_ranks = std::max(spread->most_ranks, ranks);
       spread->narrowest = std::min(spread->narrowest, all_min(comm, (hi - lo).minCoeff()));
     }
-    const auto& st = sim.bodies().body(0).state();
-    out.push_back(
-        {st.position[0], st.position[1], sim.bodies().flume_angle(0) * 180.0 / std::numbers::pi});
+    const auto& st = sim.bodies().body(body).state();
+    out.push_back({st.position[0], st.position[1],
+                   sim.bodies().flume_angle(body) * 180.0 / std::numbers::pi});
     if (differing_steps != nullptr) {
       std::vector<double> mine = sim.bodies().pack(), lo(mine.size()), hi(mine.size());
       MPI_Allreduce(mine.data(), lo.data(), static_cast<int>(mine.size()), MPI_DOUBLE, MPI_MIN,
@@ -118,5 +118,39 @@ TEST(BodyRanks, TrajectoryAgreesWithOneRankAndEveryRankHoldsTheSameBody) {
   // ... and the same way at either rank count.
   EXPECT_LT(worst_centre, s.particles.spacing);
   EXPECT_LT(worst_angle, 2.0);
+  EXPECT_EQ(differing, 0);
+}
+
+// The girder of inputs/girder_on_pier_2d.yaml resting on its pier through the contact model, for
+// 0.2 s: at 1 rank and at this test's ranks the girder's centre agrees within 2e-4 d0 and its
+// angle within 3e-3 degrees (the fluid's round-off differs with the rank count; the girder's own
+// jitter on its pier is about 1e-3 degrees, tests/validation/test_contact_water.cpp), and at every
+// step every rank holds the identical body state (contact history included).
+TEST(BodyRanks, GirderOnItsPierAgreesWithOneRank) {
+  const Scene s = load_scene(std::string(SISPH_SOURCE_DIR) + "/inputs/girder_on_pier_2d.yaml",
+                             {"time.end=0.2"});
+  const int rank = comm_rank(MPI_COMM_WORLD);
+  std::vector<Sample> serial;
+  if (rank == 0) serial = run(MPI_COMM_SELF, s, nullptr, nullptr, 1);
+  long differing = 0;
+  const auto parallel = run(MPI_COMM_WORLD, s, &differing, nullptr, 1);
+  auto n = static_cast<int>(serial.size());
+  MPI_Bcast(&n, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  serial.resize(static_cast<std::size_t>(n));
+  MPI_Bcast(serial.data(), 3 * n, MPI_DOUBLE, 0, MPI_COMM_WORLD);
+  ASSERT_EQ(serial.size(), parallel.size());
+  double worst_centre = 0.0, worst_angle = 0.0;
+  for (std::size_t i = 0; i < serial.size(); ++i) {
+    worst_centre = std::max(worst_centre,
+                            std::hypot(serial[i].x - parallel[i].x, serial[i].y - parallel[i].y));
+    worst_angle = std::max(worst_angle, std::abs(serial[i].angle_deg - parallel[i].angle_deg));
+  }
+  if (rank == 0)
+    std::printf(
+        "girder on its pier over %zu steps, 1 against %d ranks: centre within %.3e m, "
+        "angle within %.3e deg; steps with differing body states across ranks: %ld\n",
+        serial.size(), comm_size(MPI_COMM_WORLD), worst_centre, worst_angle, differing);
+  EXPECT_LT(worst_centre, 2e-4 * s.particles.spacing);
+  EXPECT_LT(worst_angle, 3e-3);
   EXPECT_EQ(differing, 0);
 }

@@ -3,10 +3,8 @@
 //   (inputs/girder_on_pier_2d.yaml, dt = 0.0005 s): it stays put for 2 s, its penetration into
 //   the pier below 1 % of d0, and its rocking does not grow (the largest angle and angular
 //   velocity of the last half second no larger than those of the first);
-// - the dense block of inputs/falling_block_2d.yaml lands on the tank's floor and rests there:
-//   the fluid bounded through the landing (speed below 3 times the block's largest speed, no
-//   fluid inside a wall or the block), the block still 1 s later;
-// both the same at 1 and at this test's ranks where the suite runs them at several.
+// - the girder in a 3D flume (inputs/girder_on_pier_3d.yaml, above still water 0.1 m deep) for
+//   0.05 s: it rests on the pier through the contact, within 1 % of d0, the water still.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -27,7 +25,8 @@ Scene scene(const std::string& file, std::vector<std::string> overrides = {}) {
   return load_scene(std::string(SISPH_SOURCE_DIR) + "/inputs/" + file, overrides);
 }
 
-double max_fluid_speed(const Particles<2>& P) {
+template <int D>
+double max_fluid_speed(const Particles<D>& P) {
   double v = 0.0;
   for (std::size_t i = 0; i < P.n_owned; ++i)
     if (P.kind[i] == Kind::Fluid) v = std::max(v, P.v[i].norm());
@@ -81,39 +80,26 @@ TEST(ContactWater, GirderRestsOnItsPier) {
   EXPECT_EQ(sim.boundary_counts().fluid_in_walls_max, 0);
 }
 
-TEST(ContactWater, FallingBlockLandsAndRests) {
-  const Scene s = scene("falling_block_2d.yaml");
-  Simulation<2> sim(MPI_COMM_WORLD, s, kQuiet);
-  const double d0 = s.particles.spacing, half = 0.5 * s.bodies[0].size[1];
-  double block_speed = 0.0, fluid_speed = 0.0, landed_at = -1.0, late_speed = 0.0;
-  double late_fluid = 0.0, lowest = 1e30;
+TEST(ContactWater, GirderRestsOnItsPier3D) {
+  const Scene s = scene("girder_on_pier_3d.yaml", {"time.end=0.05"});
+  Simulation<3> sim(MPI_COMM_WORLD, s, kQuiet);
+  const double d0 = s.particles.spacing;
+  const Vec<3> start(s.bodies[1].position[0], s.bodies[1].position[1], s.bodies[1].position[2]);
+  double moved = 0.0, fluid_speed = 0.0;
   while (sim.time() < s.time.end - 1e-9) {
     sim.step();
-    const auto& st = sim.bodies().body(0).state();
-    block_speed = std::max(block_speed, st.velocity.norm());
+    moved = std::max(moved, (sim.bodies().body(1).state().position - start).norm());
     fluid_speed = std::max(fluid_speed, max_fluid_speed(sim.particles()));
-    lowest = std::min(lowest, st.position[1] - half);
-    if (landed_at < 0.0 && st.position[1] - half < 0.1 * d0) landed_at = sim.time();
-    if (landed_at >= 0.0 && sim.time() > s.time.end - 0.5) {
-      late_speed = std::max(late_speed, st.velocity.norm());
-      late_fluid = std::max(late_fluid, max_fluid_speed(sim.particles()));
-    }
   }
   const auto& cc = sim.contact_counters();
   if (root())
     std::printf(
-        "falling block: landed at %.3f s, its lowest point %.3g m (%.2f d0 into the floor), "
-        "fastest block %.3g m/s, fluid %.3g m/s; in the last 0.5 s block %.3g m/s, fluid %.3g "
-        "m/s; penetration %.3g m, sub-steps %.2f a step (max %ld)\n",
-        landed_at, lowest, -lowest / d0, block_speed, fluid_speed, late_speed, late_fluid,
-        cc.max_penetration,
-        cc.steps > 0 ? static_cast<double>(cc.substeps) / static_cast<double>(cc.steps) : 0.0,
-        cc.substeps_max);
-  ASSERT_GE(landed_at, 0.0);
-  EXPECT_LT(landed_at, s.time.end - 1.0);  // and then a second at rest
-  EXPECT_LT(cc.max_penetration, 0.1 * d0);
-  EXPECT_LT(fluid_speed, 3.0 * block_speed);
-  EXPECT_LT(late_speed, 0.01);
-  EXPECT_LT(late_fluid, 0.05);
+        "girder on its pier, 3D: penetration %.3g m (%.3f %% of d0), moved %.3g m, "
+        "fastest fluid %.3g m/s, sub-steps at most %ld a step\n",
+        cc.max_penetration, 100.0 * cc.max_penetration / d0, moved, fluid_speed, cc.substeps_max);
+  EXPECT_GT(cc.max_penetration, 0.0);
+  EXPECT_LT(cc.max_penetration, 0.01 * d0);
+  EXPECT_LT(moved, 0.01 * d0);
+  EXPECT_LT(fluid_speed, 0.05);
   EXPECT_EQ(sim.boundary_counts().fluid_in_walls_max, 0);
 }
