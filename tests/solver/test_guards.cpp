@@ -142,7 +142,7 @@ TEST(Guards, FixedDtAboveTheCflLimitIsCounted) {
   EXPECT_EQ(violations, 0);
 }
 
-// Without a contact model a free body must not reach a wall: a dense block (3 rho_w) sinking in a
+// Without a contact block a free body must not reach a wall: a dense block (3 rho_w) sinking in a
 // tank stops the run once its surface is within one spacing of the floor, before the film of
 // fluid under it is squeezed out (which throws fluid out of the domain a few steps later).
 TEST(Guards, BodyReachingAWallStopsTheRun) {
@@ -170,6 +170,8 @@ bodies:
   EXPECT_NE(msg.find("body 'block' came within a particle spacing of wall 0 (its particle"),
             std::string::npos)
       << msg;
-  EXPECT_NE(msg.find("sisph has no contact model yet"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("without a contact block (contact:) bodies must not touch walls"),
+            std::string::npos)
+      << msg;
   expect_failed_state(dir, msg, -1);
 }

@@ -5,6 +5,7 @@
 set -eu
 sisph=$1 mpiexec=$2 np=$3 scene=$4 out=$5 end=${6:-}
 rm -rf "$out"
+mkdir -p "$(dirname "$out")"
 set -- --out "$out" --set output.particles=false
 [ -n "$end" ] && set -- "$@" --set "time.end=$end"
 # shellcheck disable=SC2086

@@ -113,9 +113,8 @@ TEST(LightBox, RisesToItsFloatingHeightAndBreaches) {
 
 // The `long` tier (tests/validation/CMakeLists.txt): the same box floats after the breach, and
 // upright. The waves the breach leaves tilt the water's surface across the box by up to 15-20
-// degrees (at 0.95-1.05 s, from the particle output), and the box follows them: at most 3.8
-// degrees in session 12's run, 6.4 in session 15's (a smooth roll at 1.1 s with the surface's
-// slope; docs/validation.md). So the bound is 10 degrees: a box that rolls with the waves, not one
+// degrees (at 0.95-1.05 s, from the particle output), and the box follows them: 6.4 degrees at
+// most (a smooth roll at 1.1 s with the surface's slope; docs/validation.md). So the bound is 10 degrees: a box that rolls with the waves, not one
 // that a growing rocking mode takes over (the floating box released 1 cm above its draft: 9
 // degrees within 0.35 s, docs/validation.md).
 TEST(LightBox, FloatsAfterTheBreach) {
