@@ -27,9 +27,7 @@ StepEvents::StepEvents() {
   PetscClassIdRegister("sisph step", &cls);
   PetscLogEventRegister("Neighbours", cls, &neighbours);
   PetscLogEventRegister("Halo", cls, &halo);
-  PetscLogEventRegister("Predictor", cls, &predictor);
   PetscLogEventRegister("PPE rows", cls, &ppe_rows);
-  PetscLogEventRegister("Corrector", cls, &corrector);
   PetscLogEventRegister("Bodies", cls, &bodies);
   PetscLogEventRegister("Probes", cls, &probes);
   PetscLogEventRegister("Output", cls, &output);

@@ -33,8 +33,7 @@ class PhaseTimer {
 
 /// The PETSc log events of the step's phases (-log_view), registered once.
 struct StepEvents {
-  PetscLogEvent neighbours = 0, halo = 0, predictor = 0, ppe_rows = 0, corrector = 0, bodies = 0,
-                probes = 0, output = 0;
+  PetscLogEvent neighbours = 0, halo = 0, ppe_rows = 0, bodies = 0, probes = 0, output = 0;
   StepEvents();
 };
 const StepEvents& step_events();

@@ -90,6 +90,7 @@ struct StepState {
   PpeRows rows{};
   std::vector<std::uint8_t> no_pull{};  ///< films: rows kept at p >= 0 with tension
   std::vector<double> sol{};            ///< the PPE's unknowns of this rank
+  WallSet<D> solids_next{};             ///< walls and bodies at t + dt (FluidGuards, for guards)
   int iteration = 0;                    ///< the coupling iteration (PPE solve) of the step
 
   /// Starts the step [t, t + dt] after `steps` completed ones: the products of the last step go.

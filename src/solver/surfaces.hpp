@@ -1,6 +1,7 @@
 // Private to the solver module: where the walls and bodies are and how they move, for the stages.
 #pragma once
 
+#include "sisph/boundary/wall_pressure.hpp"
 #include "step_state.hpp"
 
 namespace sisph {
@@ -38,6 +39,17 @@ SurfaceMotion<D> surface_motion(const StepState<D>& s, double tt, std::span<cons
   s.coupling.fill_motion(m, std::span<const Kind>(s.P.kind), std::span<const std::int32_t>(s.P.tag),
                          x, next);
   return m;
+}
+
+/// The extrapolated wall-pressure rows of the PPE at x* with the motion s.next (walls at t + dt,
+/// bodies on trial): WallPressureRows, and again after each update of the bodies' trial motion.
+template <int D>
+void update_wall_rows(StepState<D>& s) {
+  with_kernel<D>(s.kernel, [&](const auto& k) {
+    s.walls = extrapolated_pressure_rows<D>(s.nl, std::span<const Vec<D>>(s.xs), k,
+                                            std::span<const Kind>(s.P.kind), s.next, s.c.gravity,
+                                            s.c.rho0, s.scene.pressure.no_tension);
+  });
 }
 
 /// Field u with the owned wall entries from their markers, then refreshed on the ghosts.

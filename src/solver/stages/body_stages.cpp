@@ -3,7 +3,6 @@
 
 #include "../body_contact.hpp"
 #include "../surfaces.hpp"
-#include "sisph/boundary/wall_pressure.hpp"
 #include "stages.hpp"
 
 namespace sisph::stages {
@@ -27,10 +26,7 @@ bool BodyLoads<D>::run(StepState<D>& s) {
                            std::span<const double>(s.P.p), s.next, s.P.n_owned);
   if (s.coupling.converged_or_update()) return true;
   s.coupling.fill_motion(s.next, kinds, tags, xsp, true);
-  with_kernel<D>(s.kernel, [&](const auto& k) {
-    s.walls = extrapolated_pressure_rows<D>(s.nl, xsp, k, kinds, s.next, s.c.gravity, s.c.rho0,
-                                            s.scene.pressure.no_tension);
-  });
+  update_wall_rows(s);
   return false;
 }
 
@@ -47,7 +43,7 @@ void BodyEnd<D>::run(StepState<D>& s) {
 /// surfaces meet (measured: docs/reliability.md).
 template <int D>
 void BodiesClear<D>::run(StepState<D>& s) {
-  const WallSet<D> w = walls_at(s, s.t + s.dt);
+  const WallSet<D>& w = s.solids_next;  // FluidGuards, at the end of the step
   const auto& P = s.P;
   const double eps = -1.5 * s.c.d0;
   std::int64_t bad = std::numeric_limits<std::int64_t>::max();

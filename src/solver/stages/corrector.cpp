@@ -138,7 +138,8 @@ void FluidGuards<D>::run(StepState<D>& s) {
     box.lo[a] = s.scene.domain.lo[static_cast<std::size_t>(a)];
     box.hi[a] = s.scene.domain.hi[static_cast<std::size_t>(a)];
   }
-  count_boundary_violations(s, walls_at(s, s.t + s.dt), box);
+  s.solids_next = walls_at(s, s.t + s.dt);
+  count_boundary_violations(s, s.solids_next, box);
 }
 
 std::string first_offender(MPI_Comm comm, std::int64_t mine,

@@ -57,10 +57,7 @@ void WallPressureRows<D>::run(StepState<D>& s) {
   // Walls at t + dt, bodies on trial: their velocities enter u* through the markers (the
   // impermeability of the divergence), their accelerations the wall pressure rows.
   s.next = surface_motion(s, s.t + s.dt, xsp, true);
-  with_kernel<D>(s.kernel, [&](const auto& k) {
-    s.walls = extrapolated_pressure_rows<D>(s.nl, xsp, k, std::span<const Kind>(s.P.kind), s.next,
-                                            s.c.gravity, s.c.rho0, s.scene.pressure.no_tension);
-  });
+  update_wall_rows(s);
 }
 
 template <int D>

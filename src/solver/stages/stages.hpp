@@ -112,7 +112,8 @@ struct BodyEnd final : Stage<D> {
   BodyEnd() : Stage<D>("Body end", &PhaseTimes::bodies) {}
   void run(StepState<D>& s) override;
 };
-/// Guards: non-finite values stop the run; fluid inside walls or outside the domain is counted.
+/// Guards: non-finite values stop the run; fluid inside walls or outside the domain is counted
+/// (against the walls and bodies at t + dt, kept as `solids_next` for the guards after it).
 template <int D>
 struct FluidGuards final : Stage<D> {
   FluidGuards() : Stage<D>("Fluid guards", &PhaseTimes::guards) {}
