@@ -102,6 +102,7 @@ const auto kKeys = std::to_array<KeyEntry>({
     {"contact.edge_radius", kScalar, kValue, W(fmt(s.contact.edge_radius))},
     {"contact.substep_fraction", kScalar, kValue, W(fmt(s.contact.substep_fraction))},
     {"contact.penetration_limit", kScalar, kValue, W(fmt(s.contact.penetration_limit))},
+    {"contact.gap_width", kScalar, kValue, W(fmt(s.contact.gap_width))},
     {"output", kMap},
     {"output.interval", kScalar, kValue, W(fmt(s.output.interval))},
     {"output.particles", kScalar, kValue, W(std::string(yes_no(s.output.particles)))},

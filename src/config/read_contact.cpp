@@ -94,6 +94,7 @@ void read_contact(const Reader& r, const MapView& root, Scene& s) {
   c.edge_radius = m->number("edge_radius", c.edge_radius, kNonNegative);
   c.substep_fraction = m->number("substep_fraction", c.substep_fraction, kFraction);
   c.penetration_limit = m->number("penetration_limit", c.penetration_limit, kPositive);
+  c.gap_width = m->number("gap_width", c.gap_width, kNonNegative);
 }
 
 std::string read_material(const Reader& r, const MapView& m, const Scene& s) {

@@ -1,6 +1,6 @@
 sisph_module(solver SOURCES setup.cpp body_coupling.cpp load_update.cpp simulation_detail.cpp simulation_2d.cpp simulation_3d.cpp
     body_contact.cpp recorder.cpp summary.cpp stages/plan.cpp stages/predictor.cpp stages/pressure.cpp
-    stages/corrector.cpp stages/body_stages.cpp
+    stages/corrector.cpp stages/body_stages.cpp stages/gap_fluid.cpp
   DEPENDS sisph::core sisph::scene sisph::domain sisph::boundary sisph::ppe sisph::sph sisph::io
           sisph::rigid sisph::contact
   PRIVATE_DEPENDS PkgConfig::PETSC nlohmann_json::nlohmann_json)

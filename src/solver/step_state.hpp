@@ -88,10 +88,13 @@ struct StepState {
   SurfaceMotion<D> next{};          ///< walls at t + dt, bodies on trial
   WallRows walls{};                 ///< the wall pressure rows of the PPE
   PpeRows rows{};
-  std::vector<std::uint8_t> no_pull{};  ///< films: rows kept at p >= 0 with tension
-  std::vector<double> sol{};            ///< the PPE's unknowns of this rank
-  WallSet<D> solids_next{};             ///< walls and bodies at t + dt (FluidGuards, for guards)
-  int iteration = 0;                    ///< the coupling iteration (PPE solve) of the step
+  std::vector<std::uint8_t> no_pull{};    ///< films: rows kept at p >= 0 with tension
+  std::vector<double> sol{};              ///< the PPE's unknowns of this rank
+  std::vector<std::uint8_t> no_source{};  ///< rows of the PPE without source (GapFluid)
+  std::vector<std::size_t> gap{};         ///< owned fluid in a gap between two solids (GapFluid)
+  std::vector<Vec<D>> gap_x0{};           ///< their positions at the start of the step
+  WallSet<D> solids_next{};               ///< walls and bodies at t + dt (FluidGuards, for guards)
+  int iteration = 0;                      ///< the coupling iteration (PPE solve) of the step
 
   /// Starts the step [t, t + dt] after `steps` completed ones: the products of the last step go.
   void begin(double t0, double step, long steps) {
@@ -101,6 +104,9 @@ struct StepState {
     mu.clear();
     corr.clear();
     no_pull.clear();
+    gap.clear();
+    no_source.clear();
+    gap_x0.clear();
     us.assign(P.size(), Vec<D>::Zero());
     xs = P.x;
     iteration = 0;

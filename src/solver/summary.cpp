@@ -84,7 +84,9 @@ void Recorder<D>::write_summary() {
         {"max_penetration_over_spacing", cc.max_penetration / r.c.d0},
         {"substeps_mean",
          cc.steps > 0 ? static_cast<double>(cc.substeps) / static_cast<double>(cc.steps) : 0.0},
-        {"substeps_max", cc.substeps_max}};
+        {"substeps_max", cc.substeps_max},
+        {"gap_fluid_max", cc.gap_fluid_max},
+        {"gap_fluid_steps", cc.gap_fluid_steps}};
   }
   if (!restarted_from_.empty()) j["restarted_from"] = restarted_from_.string();
   j["provenance"] = {{"version", SISPH_VERSION},

@@ -126,6 +126,7 @@ inline void expect_same(const Scene& a, const Scene& b) {
   EXPECT_EQ(ca.edge_radius, cb.edge_radius);
   EXPECT_EQ(ca.substep_fraction, cb.substep_fraction);
   EXPECT_EQ(ca.penetration_limit, cb.penetration_limit);
+  EXPECT_EQ(ca.gap_width, cb.gap_width);
   ASSERT_EQ(a.probes.size(), b.probes.size());
   for (std::size_t i = 0; i < a.probes.size(); ++i) {
     EXPECT_EQ(a.probes[i].name, b.probes[i].name) << "probe " << i;

@@ -7,6 +7,7 @@ namespace sisph::stages {
 template <int D>
 Stages<D> plan(const Scene& scene) {
   const bool bodies = !scene.bodies.empty();
+  const bool gaps = bodies && scene.contact.enabled && scene.contact.gap_width > 0.0;
   Stages<D> list;
   auto add = [&](bool on, auto stage) {
     if (on) list.push_back(std::move(stage));
@@ -16,6 +17,7 @@ Stages<D> plan(const Scene& scene) {
   add(scene.fluid.turbulence == Turbulence::Smagorinsky, std::make_unique<EddyViscosity<D>>());
   add(true, std::make_unique<Predictor<D>>());
   add(true, std::make_unique<FreeSurface<D>>());
+  add(gaps, std::make_unique<GapFluid<D>>());
   add(true, std::make_unique<WallPressureRows<D>>());
   add(true, std::make_unique<NumberRows<D>>());
   add(!scene.pressure.no_tension, std::make_unique<WallFilms<D>>());
@@ -27,6 +29,7 @@ Stages<D> plan(const Scene& scene) {
   add(true, std::make_unique<Corrector<D>>());
   add(scene.shifting.enabled, std::make_unique<Shifting<D>>());
   add(bodies, std::make_unique<BodyEnd<D>>());
+  add(gaps, std::make_unique<GapMotion<D>>());
   add(true, std::make_unique<FluidGuards<D>>());
   add(bodies && scene.contact.enabled, std::make_unique<ContactGuard<D>>());
   add(bodies, std::make_unique<BodiesClear<D>>());

@@ -132,6 +132,7 @@ bool PressureSolve<D>::run(StepState<D>& s) {
       const double deviation = 1.0 - s.nd[i] / s.c.n0;
       source[i] = rho0 / dt * divu[i] +
                   alpha * rho0 * (no_tension ? std::min(0.0, deviation) : deviation) / (dt * dt);
+      if (!s.no_source.empty() && s.no_source[i]) source[i] = 0.0;  // gaps: GapFluid
     }
     detail::PhaseTimer timer(s.times.ppe_assembly, detail::step_events().ppe_rows);
     if (s.iteration > 0) {

@@ -44,6 +44,14 @@ struct FreeSurface final : Stage<D> {
   FreeSurface() : Stage<D>("Free surface", &PhaseTimes::free_surface) {}
   void run(StepState<D>& s) override;
 };
+/// Contact (scene `contact:`): fluid at x* in a gap narrower than contact.gap_width d0 between two
+/// solids facing each other is carried by them: u* the solids' velocity there, its PPE row without
+/// source (gap_fluid.cpp).
+template <int D>
+struct GapFluid final : Stage<D> {
+  GapFluid() : Stage<D>("Gap fluid", &PhaseTimes::contact) {}
+  void run(StepState<D>& s) override;
+};
 /// Walls at t + dt, bodies on trial, and the extrapolated wall-pressure rows.
 template <int D>
 struct WallPressureRows final : Stage<D> {
@@ -110,6 +118,13 @@ struct Shifting final : Stage<D> {
 template <int D>
 struct BodyEnd final : Stage<D> {
   BodyEnd() : Stage<D>("Body end", &PhaseTimes::bodies) {}
+  void run(StepState<D>& s) override;
+};
+/// The gap's fluid (GapFluid) moved over the step by the solids' velocity at t + dt
+/// (gap_fluid.cpp).
+template <int D>
+struct GapMotion final : Stage<D> {
+  GapMotion() : Stage<D>("Gap motion", &PhaseTimes::contact) {}
   void run(StepState<D>& s) override;
 };
 /// Guards: non-finite values stop the run; fluid inside walls or outside the domain is counted

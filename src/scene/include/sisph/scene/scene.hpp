@@ -185,6 +185,9 @@ struct ContactSpec {
   double substep_fraction = 0.1;  ///< omega h of the contact sub-step
   /// The run stops when a body is deeper than this fraction of d0 inside another solid.
   double penetration_limit = 0.5;
+  /// Fluid in a gap narrower than this fraction of d0 between two solids is carried by them
+  /// (no pressure unknown); 0: none is.
+  double gap_width = 1.0;
 };
 
 struct ProbeSpec {

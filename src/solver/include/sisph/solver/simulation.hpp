@@ -44,6 +44,8 @@ struct BoundaryCounts {
 struct ContactCounters {
   long steps = 0, substeps = 0, substeps_max = 0;
   double max_penetration = 0.0;  ///< m
+  long gap_fluid_max = 0;        ///< most fluid particles in gaps between solids in a step
+  long gap_fluid_steps = 0;      ///< steps with any
 };
 
 template <int D>
