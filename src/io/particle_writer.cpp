@@ -217,8 +217,9 @@ std::string ParticleWriter::Impl::xdmf_text() const {
     s += "        </Geometry>\n";
     for (const FieldInfo& f : e.fields) {
       // "Vector" for every multi-component field: ParaView's XDMF 2 reader loads an N x k Vector
-      // as N tuples of k components (k = 2 padded to 3 with zeros, so 2D velocities glyph), but a
-      // "Matrix" as one tuple of N*k; the Xdmf3 reader takes k from the dimensions either way.
+      // as N tuples of k components (k = 2 padded to 3 with zeros), but a "Matrix" as one tuple
+      // of N*k; the Xdmf3 reader takes k from the dimensions either way. The solver writes its
+      // velocities with 3 components in 2D as well, so both readers need no padding for them.
       const char* kind = f.ncomp == 1 ? "Scalar" : "Vector";
       const std::string dims = f.ncomp == 1 ? n : n + " " + std::to_string(f.ncomp);
       s += "        <Attribute Name=\"" + f.name + "\" AttributeType=\"" + kind +
@@ -591,6 +592,28 @@ std::vector<std::size_t> read_particle_dataset_shape(const std::filesystem::path
   }
   f.close("H5Fclose failed for " + file.string());
   return shape;
+}
+
+std::vector<std::string> read_particle_dataset_names(const std::filesystem::path& file) {
+  Handle f = open_file_serial(file);
+  std::vector<std::string> names;
+#if H5_VERSION_GE(1, 12, 0)
+  using LinkInfo = H5L_info2_t;
+#else
+  using LinkInfo = H5L_info_t;
+#endif
+  auto add = [](hid_t /*loc*/, const char* name, const LinkInfo* /*info*/, void* data) -> herr_t {
+    static_cast<std::vector<std::string>*>(data)->emplace_back(name);
+    return 0;
+  };
+#if H5_VERSION_GE(1, 12, 0)
+  const herr_t listed = H5Literate2(f.get(), H5_INDEX_NAME, H5_ITER_INC, nullptr, add, &names);
+#else
+  const herr_t listed = H5Literate(f.get(), H5_INDEX_NAME, H5_ITER_INC, nullptr, add, &names);
+#endif
+  check(listed, "cannot list the datasets of " + file.string());
+  f.close("H5Fclose failed for " + file.string());
+  return names;
 }
 
 ParticleFileHeader read_particle_header(const std::filesystem::path& file) {

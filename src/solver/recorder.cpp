@@ -61,20 +61,26 @@ void Recorder<D>::write_particles() {
   detail::PhaseTimer timer(r.times.output, detail::step_events().output);
   if (!writer_) writer_ = std::make_unique<ParticleWriter>(r.comm, r.options.out_dir, D);
   const std::size_t n = P.n_owned;
-  std::vector<double> pos(n * D), vel(n * D);
-  std::vector<std::int32_t> kind(n), fs(n), rk(n, r.rank);
+  // Velocity has three components in 2D too (z = 0), so that every XDMF reader shows the same
+  // vectors; body and wall are the particle's index in the scene's bodies and walls, -1 otherwise.
+  std::vector<double> pos(n * D), vel(n * 3, 0.0);
+  std::vector<std::int32_t> kind(n), fs(n), rk(n, r.rank), body(n, -1), wall(n, -1);
   for (std::size_t i = 0; i < n; ++i) {
     for (int a = 0; a < D; ++a) {
       pos[i * D + a] = P.x[i][a];
-      vel[i * D + a] = P.v[i][a];
+      vel[i * 3 + a] = P.v[i][a];
     }
     kind[i] = static_cast<std::int32_t>(P.kind[i]);
     fs[i] = i < r.surface.size() ? r.surface[i] : 0;
+    if (P.kind[i] == Kind::Body) body[i] = P.tag[i];
+    if (P.kind[i] == Kind::Wall) wall[i] = P.tag[i];
   }
   std::vector<OutputField> f;
-  f.push_back({"velocity", D, std::span<const double>(vel)});
+  f.push_back({"velocity", 3, std::span<const double>(vel)});
   f.push_back({"pressure", 1, std::span<const double>(P.p.data(), n)});
   f.push_back({"kind", 1, std::span<const std::int32_t>(kind)});
+  f.push_back({"body", 1, std::span<const std::int32_t>(body)});
+  f.push_back({"wall", 1, std::span<const std::int32_t>(wall)});
   f.push_back({"free_surface", 1, std::span<const std::int32_t>(fs)});
   f.push_back({"rank", 1, std::span<const std::int32_t>(rk)});
   f.push_back({"id", 1, std::span<const std::int64_t>(P.gid.data(), n)});

@@ -2,3 +2,7 @@
 # rank holding no particles); the CSV writer test runs on rank 0 of the same binary.
 sisph_test(test_io SOURCES test_particle_writer.cpp test_csv_writer.cpp temp_dir.cpp
            LIBS sisph::io RANKS 1 2 4 LABELS mpi)
+# The particle files of a short run (walls and bodies) against the dataset table of
+# docs/output-format.md, on 1 and 2 ranks.
+sisph_test(NAME test_io_fields SOURCES test_particle_fields.cpp temp_dir.cpp
+           LIBS sisph::config sisph::solver RANKS 1 2 LABELS mpi)

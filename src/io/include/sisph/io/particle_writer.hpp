@@ -84,6 +84,10 @@ std::vector<std::int64_t> read_particle_dataset_int64(const std::filesystem::pat
 std::vector<std::size_t> read_particle_dataset_shape(const std::filesystem::path& file,
                                                      const std::string& name);
 
+/// Names of every dataset of a particle file (`position` and `connectivity` too), in name order.
+/// Serial.
+std::vector<std::string> read_particle_dataset_names(const std::filesystem::path& file);
+
 /// The root-group attributes of a particle file. Serial.
 struct ParticleFileHeader {
   double time = 0.0;      ///< simulation time [s]
