@@ -2,6 +2,7 @@
 //   sisph run SCENE.yaml [--out DIR] [--restart CHECKPOINT] [--set KEY=VALUE]... [PETSc options]
 //   sisph check SCENE.yaml [--set KEY=VALUE]...
 //   sisph info CHECKPOINT.h5
+//   sisph --help | --version | COMMAND --help   (stdout, exit status 0)
 // Exit status: 0 success, 2 bad input (scene or command line), 3 run-time failure.
 #include <mpi.h>
 
@@ -26,7 +27,63 @@ constexpr const char* kUsage =
     "usage: sisph run SCENE.yaml [--out DIR] [--restart CHECKPOINT] [--set KEY=VALUE]...\n"
     "                 [PETSc options]\n"
     "       sisph check SCENE.yaml [--set KEY=VALUE]...\n"
-    "       sisph info CHECKPOINT.h5\n";
+    "       sisph info CHECKPOINT.h5\n"
+    "       sisph --help | --version | COMMAND --help\n";
+
+constexpr const char* kHelp =
+    "sisph: stabilised incompressible SPH for free-surface flows and the rigid bodies they carry.\n"
+    "\n"
+    "commands:\n"
+    "  run     run a scene to its end time, outputs in the output folder\n"
+    "  check   validate a scene and print its particle counts per kind, without running\n"
+    "  info    print what a checkpoint (or failed_state.h5) holds\n"
+    "\n"
+    "options:\n"
+    "  -h, --help   print this help (COMMAND --help: that command's)\n"
+    "  --version    print the version and the git commit sisph was built from\n"
+    "\n"
+    "Exit status: 0 success, 2 bad input (scene or command line), 3 run-time failure.\n";
+
+constexpr const char* kSetHelp =
+    "  --set KEY=VALUE        override a scene key (dotted path, list elements by index:\n"
+    "                         --set time.end=0.3 --set geometry.fluid.0.max=[1,2]); repeatable\n";
+
+constexpr const char* kRunHelp =
+    "usage: sisph run SCENE.yaml [--out DIR] [--restart CHECKPOINT] [--set KEY=VALUE]...\n"
+    "                 [PETSc options]\n"
+    "\n"
+    "Runs SCENE.yaml to its end time.\n"
+    "\n"
+    "options:\n"
+    "  --out DIR              output folder (default out/SCENE, SCENE the file's stem)\n"
+    "  --restart CHECKPOINT   continue the run saved in CHECKPOINT (checkpoint.h5)\n";
+
+constexpr const char* kRunHelpTail =
+    "  -h, --help             print this help\n"
+    "\n"
+    "PETSc options (one dash) go to the pressure solver under the prefix ppe_ (-ppe_ksp_type cg,\n"
+    "-ppe_ksp_rtol 1e-10, -ppe_ksp_monitor); -log_view profiles the step's phases.\n"
+    "Exit status: 0 success, 2 bad input, 3 run-time failure.\n";
+
+constexpr const char* kCheckHelp =
+    "usage: sisph check SCENE.yaml [--set KEY=VALUE]...\n"
+    "\n"
+    "Loads SCENE.yaml, generates its particles and prints their counts per kind.\n"
+    "\n"
+    "options:\n";
+
+constexpr const char* kCheckHelpTail =
+    "  -h, --help             print this help\n"
+    "\n"
+    "Exit status: 0 a valid scene, 2 bad input (the message names the key, file and line).\n";
+
+constexpr const char* kInfoHelp =
+    "usage: sisph info CHECKPOINT.h5\n"
+    "\n"
+    "Prints a checkpoint's header: scene, dimension, ranks, reason, step, time and outputs.\n"
+    "\n"
+    "options:\n"
+    "  -h, --help             print this help\n";
 
 struct Args {
   std::string command;
@@ -35,18 +92,44 @@ struct Args {
   std::string restart;
   std::vector<std::string> overrides;
   std::vector<char*> petsc_argv;  ///< argv[0] and every argument that is not ours
+  std::string print;              ///< --help or --version: print this and exit 0
 };
+
+bool is_help(const std::string& s) { return s == "--help" || s == "-h"; }
+
+std::string command_help(const std::string& command) {
+  if (command == "run") return std::string(kRunHelp) + kSetHelp + kRunHelpTail;
+  if (command == "check") return std::string(kCheckHelp) + kSetHelp + kCheckHelpTail;
+  return kInfoHelp;
+}
 
 Args parse_args(int argc, char** argv) {
   Args a;
   a.petsc_argv.push_back(argv[0]);
-  if (argc < 3) throw sisph::InputError(std::string("missing arguments\n") + kUsage);
+  if (argc >= 2 && is_help(argv[1])) {
+    a.print = std::string(kUsage) + "\n" + kHelp;
+    return a;
+  }
+  if (argc >= 2 && std::string(argv[1]) == "--version") {
+    a.print = std::string("sisph ") + sisph::version() + " (git " + sisph::git_commit() + ")\n";
+    return a;
+  }
+  if (argc < 2) throw sisph::InputError(std::string("missing arguments\n") + kUsage);
   a.command = argv[1];
-  a.scene = argv[2];
   if (a.command != "run" && a.command != "check" && a.command != "info")
     throw sisph::InputError("unknown command '" + a.command + "'\n" + kUsage);
+  if (argc < 3) throw sisph::InputError(std::string("missing arguments\n") + kUsage);
+  a.scene = argv[2];
+  if (is_help(a.scene)) {
+    a.print = command_help(a.command);
+    return a;
+  }
   for (int i = 3; i < argc; ++i) {
     const std::string s = argv[i];
+    if (is_help(s)) {
+      a.print = command_help(a.command);
+      return a;
+    }
     if (s == "--out" || s == "--set" || s == "--restart") {
       if (i + 1 >= argc) throw sisph::InputError(s + " needs a value\n" + kUsage);
       if (s == "--out")
@@ -98,6 +181,11 @@ int main(int argc, char** argv) {
   // unwinds, before the handler runs.
   try {
     Args args = parse_args(argc, argv);
+    if (!args.print.empty()) {
+      if (rank == 0) std::fputs(args.print.c_str(), stdout);
+      MPI_Finalize();
+      return 0;
+    }
     int pargc = static_cast<int>(args.petsc_argv.size()) - 1;
     char** pargv = args.petsc_argv.data();
     sisph::PetscSession petsc(&pargc, &pargv);

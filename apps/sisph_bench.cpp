@@ -5,7 +5,8 @@
 // as d0^-D and wall particles as d0^-(D-1), from the counts at the scene's own spacing), then W
 // steps are taken untimed and S steps timed. One CSV row (header first if the file is new) goes
 // to FILE, or to stdout without --csv; a readable line goes to stderr. No particle output, no
-// probes. Exit status: 0 success, 2 bad input, 3 run-time failure.
+// probes. `--help` and `--version` print on stdout. Exit status: 0 success, 2 bad input, 3
+// run-time failure.
 #include <mpi.h>
 #include <sys/resource.h>
 #include <unistd.h>
@@ -32,7 +33,26 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: sisph_bench SCENE.yaml --particles N [--steps S] [--warmup W] [--csv FILE]\n"
-    "                   [--set KEY=VALUE]... [PETSc options]\n";
+    "                   [--set KEY=VALUE]... [PETSc options]\n"
+    "       sisph_bench --help | --version\n";
+
+constexpr const char* kHelp =
+    "\n"
+    "Times S steps of SCENE.yaml scaled to about N particles (the spacing is changed), after W\n"
+    "untimed steps; no particle output, no probes. One CSV row (a header first if the file is\n"
+    "new) goes to FILE, or to stdout without --csv; a readable line goes to stderr.\n"
+    "\n"
+    "options:\n"
+    "  --particles N     target particle count (required)\n"
+    "  --steps S         timed steps (default 10, at least 1)\n"
+    "  --warmup W        untimed steps before them (default 1)\n"
+    "  --csv FILE        append the row to FILE (its header must be this version's)\n"
+    "  --set KEY=VALUE   override a scene key (dotted path); repeatable\n"
+    "  -h, --help        print this help\n"
+    "  --version         print the version and the git commit sisph_bench was built from\n"
+    "\n"
+    "PETSc options (one dash) go to the pressure solver under the prefix ppe_.\n"
+    "Exit status: 0 success, 2 bad input, 3 run-time failure.\n";
 
 struct Args {
   std::string scene;
@@ -42,6 +62,7 @@ struct Args {
   std::string csv;
   std::vector<std::string> overrides;
   std::vector<char*> petsc_argv;
+  std::string print;  ///< --help or --version: print this and exit 0
 };
 
 double parse_number(const std::string& opt, const std::string& v) {
@@ -60,6 +81,20 @@ double parse_number(const std::string& opt, const std::string& v) {
 Args parse_args(int argc, char** argv) {
   Args a;
   a.petsc_argv.push_back(argv[0]);
+  for (int i = 1; i < argc; ++i) {
+    const std::string s = argv[i];
+    if (s == "--help" || s == "-h") {
+      a.print = std::string(kUsage) + kHelp;
+      return a;
+    }
+    if (s == "--version" && i == 1) {
+      a.print =
+          std::string("sisph_bench ") + sisph::version() + " (git " + sisph::git_commit() + ")\n";
+      return a;
+    }
+    if (s == "--particles" || s == "--steps" || s == "--warmup" || s == "--csv" || s == "--set")
+      ++i;  // a value, never an option of ours
+  }
   if (argc < 2) throw sisph::InputError(std::string("missing arguments\n") + kUsage);
   a.scene = argv[1];
   for (int i = 2; i < argc; ++i) {
@@ -226,6 +261,11 @@ int main(int argc, char** argv) {
   int status = 0;
   try {
     Args args = parse_args(argc, argv);
+    if (!args.print.empty()) {
+      if (rank == 0) std::fputs(args.print.c_str(), stdout);
+      MPI_Finalize();
+      return 0;
+    }
     int pargc = static_cast<int>(args.petsc_argv.size()) - 1;
     char** pargv = args.petsc_argv.data();
     sisph::PetscSession petsc(&pargc, &pargv);

@@ -87,12 +87,16 @@ void Recorder<D>::write_summary() {
         {"substeps_max", cc.substeps_max}};
   }
   if (!restarted_from_.empty()) j["restarted_from"] = restarted_from_.string();
-  j["provenance"] = {{"version", SISPH_VERSION},
-                     {"git_commit", detail::git_commit()},
+  j["provenance"] = {{"version", version()},
+                     {"git_commit", git_commit()},
                      {"command_line", r.options.command_line},
                      {"petsc_options", petsc_options_in_effect()}};
   std::ofstream(r.options.out_dir / "summary.json") << j.dump(2) << "\n";
 }
+
+const char* version() { return SISPH_VERSION; }
+
+const char* git_commit() { return detail::git_commit(); }
 
 template void Recorder<2>::write_summary();
 template void Recorder<3>::write_summary();

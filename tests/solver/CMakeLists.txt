@@ -45,6 +45,13 @@ if(TARGET sisph)
            COMMAND sh -c "$<TARGET_FILE:sisph> check ${CMAKE_SOURCE_DIR}/inputs/dambreak_2d.yaml --set particles.spcing=1; test $? -eq 2")
   set_tests_properties(app_bad_scene_exit_2 PROPERTIES LABELS unit)
 endif()
+# --help and --version of both executables (stdout, status 0); bad usage: status 2, stderr.
+if(TARGET sisph AND TARGET sisph_bench)
+  add_test(NAME app_help
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/app_help.sh $<TARGET_FILE:sisph>
+                   $<TARGET_FILE:sisph_bench> ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/app_help)
+  set_tests_properties(app_help PROPERTIES LABELS unit)
+endif()
 # The benchmark app writes one CSV row per run, at the size asked for (docs/performance.md).
 if(TARGET sisph_bench)
   add_test(NAME app_bench

@@ -109,6 +109,11 @@ void install_checkpoint_signal_handler();
 /// What the handler does: asks for a checkpoint at the end of the current step (this process).
 void request_checkpoint();
 
+/// The version of sisph (the CMake project's) and `git describe --always --dirty` of the source
+/// tree it was built from ("unknown" outside a git checkout): summary.json's provenance.
+const char* version();
+const char* git_commit();
+
 /// Runs a scene to its end time with outputs in options.out_dir (dimension from the scene).
 /// With a `checkpoint`, continues that run instead.
 void run_scene(MPI_Comm comm, const Scene& scene, const RunOptions& options,
