@@ -19,7 +19,6 @@ pressure:
   no_tension: false
 output:
   interval: 0.1
-  progress_every: 1000
 geometry:
   fluid:
     - {min: [0, 0], max: [0.0005333333333, 0.001]}

@@ -17,7 +17,7 @@ time: {end: 0.325, dt: 2.5e-4}
 # 0.73 d0 of the block, where the body repulsion flung it off at 4 m/s (docs/validation.md).
 pressure: {alpha: 0.01, gradient_correction: true, rtol: 1.0e-8}
 shifting: {enabled: true}
-output: {interval: 0.02, progress_every: 100}
+output: {interval: 0.02}
 geometry:
   fluid:
     - {min: [0, 0], max: [0.15, 0.131]}

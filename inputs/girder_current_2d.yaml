@@ -16,7 +16,7 @@ particles: {spacing: 0.01}
 time: {end: 0.4, dt: 5.0e-4}  # by 0.6 s its lower corner is within 1 d0 of the floor (no contact model yet)
 pressure: {alpha: 0.01, no_tension: false, gradient_correction: true, rtol: 1.0e-8}
 shifting: {enabled: true}
-output: {interval: 0.05, progress_every: 200}
+output: {interval: 0.05}
 geometry:
   fluid:
     - {min: [0, 0], max: [0.4, 0.16], velocity: [0.2, 0]}

@@ -12,7 +12,7 @@ fluid: {density: 1000, viscosity: 1.0e-6, gravity: [0, 0, -9.81]}
 particles: {spacing: 0.01}
 time: {end: 2.0, dt: 5.0e-4}
 pressure: {alpha: 0.01, no_tension: false, gradient_correction: true, rtol: 1.0e-8}
-output: {interval: 0.1, progress_every: 200}
+output: {interval: 0.1}
 contact:
   materials:
     - {name: pla, youngs_modulus: 5.0e9, poisson_ratio: 0.28}

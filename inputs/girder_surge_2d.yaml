@@ -14,7 +14,7 @@ pressure: {alpha: 0.01, rtol: 1.0e-8}
 # The dam-break settings (inputs/dambreak_2d.yaml) but the shift's 0.5, with which this case was
 # validated: at 0.2 the girder turned by up to 0.57 degrees in a step (test_body_flow's bound 0.5).
 shifting: {enabled: true, coefficient: 0.5}
-output: {interval: 0.025, progress_every: 50}
+output: {interval: 0.025}
 geometry:
   fluid:
     - {min: [0, 0], max: [0.4, 0.4]}

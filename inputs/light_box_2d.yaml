@@ -21,7 +21,7 @@ particles: {spacing: 0.005}
 time: {end: 2.0, dt: 2.5e-4}
 pressure: {alpha: 0.01, no_tension: false, gradient_correction: true, rtol: 1.0e-8}
 shifting: {enabled: true, scaling: velocity}
-output: {interval: 0.05, progress_every: 200}
+output: {interval: 0.05}
 geometry:
   fluid:
     - {min: [0, 0], max: [0.6, 0.2]}

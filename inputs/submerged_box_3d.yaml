@@ -10,7 +10,7 @@ fluid: {density: 1000, viscosity: 1.0e-6, gravity: [0, 0, -9.81]}
 particles: {spacing: 0.01, h_factor: 1.3}
 time: {end: 0.5, dt: 5.0e-4}
 pressure: {alpha: 0.01, no_tension: false, gradient_correction: true, rtol: 1.0e-8}
-output: {interval: 0.1, progress_every: 100}
+output: {interval: 0.1}
 geometry:
   fluid:
     - {min: [0, 0, 0], max: [0.24, 0.24, 0.24]}

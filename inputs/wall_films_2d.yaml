@@ -14,7 +14,7 @@ particles: {spacing: 0.005}
 time: {end: 0.09, dt: 2.5e-4}
 pressure: {alpha: 0.01, no_tension: false, gradient_correction: true, rtol: 1.0e-8}
 shifting: {enabled: true, scaling: velocity}
-output: {interval: 0.01, progress_every: 100}
+output: {interval: 0.01}
 geometry:
   fluid:
     - {min: [0, 0], max: [0.2, 0.04]}

@@ -44,7 +44,7 @@ DATA = os.path.join(ROOT, "tests", "validation", "data")
 
 DAMBREAK = "inputs/dambreak_2d.yaml"
 HYDROSTATIC = "inputs/hydrostatic_2d.yaml"
-COMMON = ["output.particles=false", "output.progress_every=1000000"]
+COMMON = ["output.particles=false", "output.progress_interval=1e9"]
 DB_END = 0.7
 HS_END, HS_AVERAGE_FROM = 2.0, 1.0
 

@@ -25,7 +25,7 @@ dirs=()
 for k in $reuse; do
   echo "bench_reuse.sh: reuse $k, $(uptime)" >&2
   mpiexec -n "$ranks" "$build/bin/sisph" run inputs/dambreak_2d.yaml --out "$out/reuse_$k" \
-    --set output.particles=false --set output.progress_every=100000 \
+    --set output.particles=false --set output.progress_interval=1e9 \
     --set pressure.amg_reuse_steps="$k" "${extra[@]}" >/dev/null
   echo "load after: $(uptime)" >"$out/reuse_$k/load.txt"
   dirs+=("$out/reuse_$k")

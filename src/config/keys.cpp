@@ -105,7 +105,7 @@ const auto kKeys = std::to_array<KeyEntry>({
     {"output", kMap},
     {"output.interval", kScalar, kValue, W(fmt(s.output.interval))},
     {"output.particles", kScalar, kValue, W(std::string(yes_no(s.output.particles)))},
-    {"output.progress_every", kScalar, kValue, W(std::to_string(s.output.progress_every))},
+    {"output.progress_interval", kScalar, kValue, W(fmt(s.output.progress_interval))},
     {"output.checkpoint_interval", kScalar, kValue, W(fmt(s.output.checkpoint_interval))},
     {"geometry", kMap, kRequired, nullptr, nullptr, write_geometry},
     {"geometry.fluid", kList, kRequired},

@@ -128,7 +128,8 @@ void read_output(const Reader& r, const MapView& root, Scene& s) {
   if (!m) return;
   s.output.interval = m->number("interval", s.output.interval, kNonNegative);
   s.output.particles = m->boolean("particles", s.output.particles);
-  s.output.progress_every = m->integer("progress_every", s.output.progress_every, 1);
+  s.output.progress_interval =
+      m->number("progress_interval", s.output.progress_interval, kNonNegative);
   s.output.checkpoint_interval =
       m->number("checkpoint_interval", s.output.checkpoint_interval, kNonNegative);
 }

@@ -120,19 +120,50 @@ void Recorder<D>::record() {
 }
 
 template <int D>
-void Recorder<D>::progress_line() {
+void Recorder<D>::banner() {
   const auto& r = run_;
   if (!r.options.progress || r.rank != 0) return;
-  const double elapsed = MPI_Wtime() - r.wall_start;
-  const double eta = r.t > 0.0 ? elapsed * (r.scene.time.end - r.t) / r.t : 0.0;
-  const auto& its = r.ppe_counters.iterations;
-  std::printf("step %6ld  t %.5f s  dt %.3e s  PPE its %3d  elapsed %.1f s  ETA %.1f s\n", r.nstep,
-              r.t, r.dt, its.empty() ? 0 : its.back(), elapsed, eta);
+  RunBanner b;
+  b.scene_file = r.scene.source_file.empty() ? std::string("(text)") : r.scene.source_file;
+  b.scene_name = r.scene.name;
+  b.output_dir = r.options.out_dir.string();
+  b.restarted_from = restarted_from_.string();
+  b.dimension = D;
+  b.ranks = r.nranks;
+  b.fluid = r.initial_counts.fluid;
+  b.wall = r.initial_counts.wall;
+  b.body = r.initial_counts.body;
+  b.time = r.t;
+  b.end_time = r.scene.time.end;
+  b.step = r.nstep;
+  std::fputs(format_banner(b).c_str(), stdout);
   std::fflush(stdout);
 }
 
 template <int D>
+void Recorder<D>::progress_line() {
+  const auto& r = run_;
+  if (!r.options.progress || r.rank != 0 || last_progress_step_ == r.nstep) return;
+  const double now = MPI_Wtime();
+  ProgressLine l;
+  l.step = r.nstep;
+  l.time = r.t;
+  l.end_time = r.scene.time.end;
+  l.dt = r.dt;
+  const auto& its = r.ppe_counters.iterations;
+  l.ppe_iterations = its.empty() ? 0 : its.back();
+  l.elapsed = now - r.wall_start;
+  l.eta = progress_.record(now, r.t, r.scene.time.end);
+  std::printf("%s\n", format_progress(l).c_str());
+  std::fflush(stdout);
+  last_progress_step_ = r.nstep;
+}
+
+template <int D>
 void Recorder<D>::start() {
+  progress_ = ProgressClock(run_.scene.output.progress_interval);
+  progress_.start(MPI_Wtime(), run_.t);
+  banner();
   if (!restarted_from_.empty()) return;
   record();
   write_particles();
@@ -145,7 +176,7 @@ void Recorder<D>::after_step() {
   const auto& r = run_;
   const double eps = 1e-9 * r.scene.time.end;
   record();
-  if (r.nstep % r.scene.output.progress_every == 0) progress_line();
+  if (progress_.due(MPI_Wtime())) progress_line();
   if (r.scene.output.interval > 0.0 && r.t >= next_output_ - eps) {
     write_particles();
     while (next_output_ <= r.t + eps) next_output_ += r.scene.output.interval;
@@ -156,7 +187,7 @@ void Recorder<D>::after_step() {
 template <int D>
 void Recorder<D>::finish() {
   if (last_output_step_ != run_.nstep) write_particles();
-  progress_line();
+  progress_line();  // unless the last step printed its line
   write_summary();
 }
 

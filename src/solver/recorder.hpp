@@ -1,6 +1,7 @@
 // Private to the solver module: what a run writes — probes.csv and bodies.csv every step,
-// particle files on their interval, progress lines, summary.json at the end, checkpoints (on
-// their interval, on SIGUSR1, the failing state) — and the restart from a checkpoint.
+// particle files on their interval, the start banner and progress lines, summary.json at the end,
+// checkpoints (on their interval, on SIGUSR1, the failing state) — and the restart from a
+// checkpoint.
 #pragma once
 
 #include <functional>
@@ -8,6 +9,7 @@
 #include "run_state.hpp"
 #include "sisph/io/csv_writer.hpp"
 #include "sisph/io/particle_writer.hpp"
+#include "sisph/io/progress.hpp"
 
 namespace sisph {
 
@@ -43,6 +45,7 @@ class Recorder {
  private:
   void record();
   void write_particles();
+  void banner();
   void progress_line();
   void checkpoint_if_due(double eps);
   [[nodiscard]] std::vector<std::string> probe_columns() const;
@@ -51,7 +54,8 @@ class Recorder {
   std::unique_ptr<ParticleWriter> writer_;
   CsvWriter probes_csv_, bodies_csv_;
   double next_output_ = 0.0, next_checkpoint_ = 0.0;
-  long last_output_step_ = -1;
+  long last_output_step_ = -1, last_progress_step_ = -1;
+  ProgressClock progress_;
   std::filesystem::path restarted_from_;
 };
 

@@ -51,7 +51,7 @@ inline void expect_same(const Scene& a, const Scene& b) {
   EXPECT_EQ(a.shifting.coefficient, b.shifting.coefficient);
   EXPECT_EQ(a.output.interval, b.output.interval);
   EXPECT_EQ(a.output.particles, b.output.particles);
-  EXPECT_EQ(a.output.progress_every, b.output.progress_every);
+  EXPECT_EQ(a.output.progress_interval, b.output.progress_interval);
   ASSERT_EQ(a.fluid_blocks.size(), b.fluid_blocks.size());
   for (std::size_t i = 0; i < a.fluid_blocks.size(); ++i) {
     EXPECT_EQ(a.fluid_blocks[i].min, b.fluid_blocks[i].min) << "fluid block " << i;

@@ -124,7 +124,7 @@ TEST(SceneLoader, FullExampleHasEveryValueItGives) {
   EXPECT_EQ(s.shifting.coefficient, 0.4);
   EXPECT_EQ(s.output.interval, 0.02);
   EXPECT_FALSE(s.output.particles);
-  EXPECT_EQ(s.output.progress_every, 10);
+  EXPECT_EQ(s.output.progress_interval, 10.0);
   ASSERT_EQ(s.fluid_blocks.size(), 1U);
   EXPECT_EQ(s.fluid_blocks[0].min, (Vec3{0, 0, 0}));
   EXPECT_EQ(s.fluid_blocks[0].max, (Vec3{1, 2, 0}));
@@ -219,7 +219,7 @@ TEST(SceneLoader, DefaultsAreFilledIn2D) {
   EXPECT_EQ(s.shifting.coefficient, 0.1);
   EXPECT_EQ(s.output.interval, 0.05);
   EXPECT_TRUE(s.output.particles);
-  EXPECT_EQ(s.output.progress_every, 50);
+  EXPECT_EQ(s.output.progress_interval, 5.0);
   ASSERT_EQ(s.fluid_blocks.size(), 1U);
   EXPECT_EQ(s.fluid_blocks[0].velocity, (Vec3{0, 0, 0}));
   EXPECT_TRUE(s.walls.empty());

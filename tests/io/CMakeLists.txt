@@ -6,3 +6,5 @@ sisph_test(test_io SOURCES test_particle_writer.cpp test_csv_writer.cpp temp_dir
 # docs/output-format.md, on 1 and 2 ranks.
 sisph_test(NAME test_io_fields SOURCES test_particle_fields.cpp temp_dir.cpp
            LIBS sisph::config sisph::solver RANKS 1 2 LABELS mpi)
+# The text of the progress lines and the start banner, and the schedule and ETA behind them.
+sisph_test(NAME test_io_progress SOURCES test_progress.cpp LIBS sisph::io LABELS unit)

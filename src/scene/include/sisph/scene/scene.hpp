@@ -75,9 +75,10 @@ struct ShiftingParams {
 };
 
 struct OutputParams {
-  double interval = 0.05;   ///< particle output interval [s]; 0 = only the initial and final state
-  bool particles = true;    ///< write HDF5 + XDMF particle files
-  int progress_every = 50;  ///< steps between progress lines
+  double interval = 0.05;  ///< particle output interval [s]; 0 = only the initial and final state
+  bool particles = true;   ///< write HDF5 + XDMF particle files
+  /// Wall seconds between progress lines (the first comes after the first step); 0 = every step.
+  double progress_interval = 5.0;
   /// Checkpoint interval [s] (checkpoint.h5 in the output folder); 0 = no interval checkpoints
   /// (SIGUSR1 still writes one).
   double checkpoint_interval = 0.0;
