@@ -8,13 +8,17 @@ minimum and the median of their seconds per step (the machine is shared, so the 
 least disturbed run), the phases of the run with the median time, and the load average. Writes a
 Markdown table to stdout and the figure to --out: microseconds per particle-step against the
 particle count, the phases per step, strong-scaling speed-up and weak-scaling efficiency.
+A missing file or column is an error naming it (exit status 1).
 """
 import argparse
-import csv
 import math
+import os
 import statistics
 import sys
 from collections import defaultdict
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from sisph_csv import read_rows  # noqa: E402
 
 PHASES = [
     ("neighbours_s", "neighbours"),
@@ -28,9 +32,11 @@ PHASES = [
 ]
 
 
+COLUMNS = ["dim", "ranks", "particles", "seconds_per_step", "ppe_its_mean", "bytes_per_particle", "bytes_per_particle_above_start", "load1_start"]
+
+
 def read_runs(path):
-    with open(path, newline="") as f:
-        rows = list(csv.DictReader(f))
+    _, rows = read_rows(path, COLUMNS + [k for k, _ in PHASES])
     if not rows:
         sys.exit(f"plot_bench.py: {path} has no runs")
     return rows

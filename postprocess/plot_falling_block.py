@@ -5,11 +5,11 @@ usage: plot_falling_block.py [OUT_DIR[=LABEL] ...] [--model CD ...] [--png FILE]
        (default FILE: falling_block.png)
 Reads each OUT_DIR/bodies.csv (columns time, y, ...) written by `sisph run` on
 inputs/falling_block_2d.yaml; prints the difference from the data at its times up to 0.3211 s.
+A missing bodies.csv or column is an error naming it (exit status 1).
 --model CD adds the 2D quasi-steady model with drag coefficient CD (quasi_steady below), the
 same comparison printed.
 """
 import argparse
-import csv
 import os
 
 import matplotlib
@@ -17,6 +17,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+
+from sisph_csv import csv_path, read_columns  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 DATA = os.path.join(HERE, "..", "tests", "validation", "data", "qiu_2017_falling_block.csv")
@@ -55,9 +57,8 @@ def quasi_steady(cd, a=0.02, rho=1000.0, rho_b=2120.0, surface=0.131, g=9.81, t_
 
 
 def read_run(out_dir):
-    with open(os.path.join(out_dir, "bodies.csv")) as f:
-        rows = [(float(r["time"]), float(r["y"])) for r in csv.DictReader(f)]
-    return np.array(rows)
+    cols = read_columns(csv_path(out_dir, "bodies.csv"), ["time", "y"])
+    return np.column_stack([cols["time"], cols["y"]])
 
 
 def main():

@@ -9,7 +9,8 @@ MODEL_CSV has the columns angle_deg, et_model (the contact model's e_t = v_t,out
 alumina sphere on the aluminium-alloy anvil, written by tests/contact/test_oblique.cpp when
 SISPH_OBLIQUE_CSV names a file). The data are tests/validation/data/kharaz_2001_oblique_impact.csv.
 Draws the data, the model, and the test's band of +-0.05 about the model over 30-60 degrees;
-prints the model at the data's angles and the difference.
+prints the model at the data's angles and the difference. A missing MODEL_CSV or column is an
+error naming it (exit status 1).
 """
 import argparse
 import os
@@ -19,6 +20,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+
+from sisph_csv import read_columns  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 DATA = os.path.join(HERE, "..", "tests", "validation", "data", "kharaz_2001_oblique_impact.csv")
@@ -43,7 +46,8 @@ def main():
     ap.add_argument("--png", default="oblique_impact.png")
     args = ap.parse_args()
     data = read_csv(DATA)
-    model = read_csv(args.model)
+    cols = read_columns(args.model, ["angle_deg", "et_model"])
+    model = np.column_stack([cols["angle_deg"], cols["et_model"]])
     at_data = np.interp(data[:, 0], model[:, 0], model[:, 1])
     for (angle, et), m in zip(data, at_data):
         tag = " (checked)" if BAND[0] <= angle <= BAND[1] else ""

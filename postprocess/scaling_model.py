@@ -22,14 +22,18 @@ support radii: walls, docs/method.md), (sqrt(n) + 2w)^2 - n in 2D, (n^(1/3) + 2w
 B: bytes per ghost per step (the halo build plus the step's gathers); m: neighbour ranks;
 L: AMG levels; its: PPE iterations (the benchmark's mean). The 1-rank runs are the least disturbed
 on a shared machine; runs on more ranks are compared with the model, not fitted to it.
+A missing file or column of BENCH.csv is an error naming it (exit status 1).
 """
 import argparse
-import csv
 import math
+import os
 import sys
 from collections import defaultdict
 
 import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from sisph_csv import read_rows  # noqa: E402
 
 PPE = ["ppe_setup_s", "ppe_solve_s"]
 NOT_COMPUTE = set(PPE) | {"bodies_s", "contact_s"}
@@ -57,11 +61,12 @@ def levels(n_total):
 
 def fastest_runs(path):
     best = {}
-    with open(path, newline="") as f:
-        for r in csv.DictReader(f):
-            key = (int(r["dim"]), int(r["ranks"]), int(r["particles"]))
-            if key not in best or float(r["seconds_per_step"]) < float(best[key]["seconds_per_step"]):
-                best[key] = r
+    _, rows = read_rows(path, ["dim", "ranks", "particles", "seconds_per_step", "ppe_its_mean"]
+                        + PHASES)
+    for r in rows:
+        key = (int(r["dim"]), int(r["ranks"]), int(r["particles"]))
+        if key not in best or float(r["seconds_per_step"]) < float(best[key]["seconds_per_step"]):
+            best[key] = r
     if not best:
         sys.exit(f"scaling_model.py: {path} has no runs")
     return best

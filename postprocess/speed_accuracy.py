@@ -37,6 +37,7 @@ import numpy as np  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from plot_dambreak import read_table  # noqa: E402
+from sisph_csv import csv_path, read_columns  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.abspath(os.path.join(HERE, ".."))
@@ -95,19 +96,13 @@ CASES = [
 ]
 
 
-def read_probes(run_dir):
-    with open(os.path.join(run_dir, "probes.csv")) as f:
-        reader = csv.DictReader(f)
-        cols = {k: [] for k in reader.fieldnames}
-        for r in reader:
-            for k in cols:
-                cols[k].append(float(r[k]))
-    return {k: np.array(v) for k, v in cols.items()}
+def read_probes(run_dir, required):
+    return read_columns(csv_path(run_dir, "probes.csv"), required)
 
 
 def dambreak_error(run_dir, a=1.0, g=9.81):
     """Largest relative front error against Martin & Moyce for T in [1, 3], best shift."""
-    pr = read_probes(run_dir)
+    pr = read_probes(run_dir, ["time", "front"])
     t, front = pr["time"], pr["front"]
     mm = read_table(os.path.join(DATA, "martin_moyce_1952_front_n2.csv"))
     mm = mm[(mm[:, 0] >= 1.0) & (mm[:, 0] <= 3.0)]
@@ -121,7 +116,7 @@ def dambreak_error(run_dir, a=1.0, g=9.81):
 
 def hydrostatic_error(run_dir, rho=1000.0, g=9.81, depth=0.4):
     """Largest |<p> - rho g (H_s - z)| / (rho g H) over the probes, averaged over t >= 1 s."""
-    pr = read_probes(run_dir)
+    pr = read_probes(run_dir, ["time", "surface"])
     sel = pr["time"] >= HS_AVERAGE_FROM - 1e-12
     hs = float(np.mean(pr["surface"][sel]))
     worst = 0.0
