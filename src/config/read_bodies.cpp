@@ -16,8 +16,8 @@ bool valid_probe_name(std::string_view name) {
 
 }  // namespace
 
-/// Rigid bodies (issue 4): shape, mass (density xor mass), initial pose and velocity, motion,
-/// contact material.
+/// Rigid bodies (issue 4): shape, mass (density xor mass; neither for a fixed body), initial pose
+/// and velocity, motion, contact material.
 void read_bodies(const Reader& r, const MapView& root, Scene& s) {
   const auto bodies = root.get("bodies");
   if (!bodies) return;
@@ -77,10 +77,17 @@ void read_bodies(const Reader& r, const MapView& root, Scene& s) {
         break;
       }
     }
+    body.motion = m.choice("motion", kBodyMotions, body.motion);
+    if (body.motion == BodySpec::Motion::Planar && dim == 2)
+      r.fail(*m.get("motion"), "'planar' is for 3D bodies (a 2D body moves in its plane)");
     const auto density = m.get("density"), mass = m.get("mass");
     if (density && mass) r.fail(*mass, "give either density or mass, not both");
-    if (!density && !mass) r.fail(m.item(), "body '" + body.name + "' needs a density or a mass");
-    if (density) body.density = r.number(*density, kPositive);
+    // A fixed body's mass moves nothing: without one it takes the fluid's density, so that its
+    // centre of mass (about which its torque is reported) is the shape's centroid.
+    if (!density && !mass && body.motion != BodySpec::Motion::Fixed)
+      r.fail(m.item(),
+             "body '" + body.name + "' needs a density or a mass (a 'fixed' body does not)");
+    body.density = density ? r.number(*density, kPositive) : mass ? 0.0 : s.fluid.density;
     if (mass) body.mass = r.number(*mass, kPositive);
     const Item pos = m.need("position");
     body.position = r.vector(pos, dim);
@@ -101,9 +108,6 @@ void read_bodies(const Reader& r, const MapView& root, Scene& s) {
       else
         body.angular_velocity = r.vector(*w, 3);
     }
-    body.motion = m.choice("motion", kBodyMotions, body.motion);
-    if (body.motion == BodySpec::Motion::Planar && dim == 2)
-      r.fail(*m.get("motion"), "'planar' is for 3D bodies (a 2D body moves in its plane)");
     body.layers = m.integer("layers", body.layers, 1);
     body.slip = m.number("slip", body.slip, kUnit);
     body.material = read_material(r, m, s);

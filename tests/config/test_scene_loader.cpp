@@ -454,6 +454,34 @@ TEST(SceneLoader, CylinderWalls) {
             std::string::npos);
 }
 
+TEST(SceneLoader, FixedBodyNeedsNoDensityOrMass) {
+  // A pier: motion fixed, neither density nor mass; its mass properties take the fluid's density.
+  const std::string bodies = R"(
+bodies:
+  - {name: pier, shape: {type: box, size: [0.1, 0.3]}, position: [0.7, 0.15], motion: fixed}
+  - {name: heavy, shape: {type: box, size: [0.1, 0.1]}, position: [0.7, 0.6], motion: fixed,
+     mass: 4}
+)";
+  const Scene s = parse_scene(std::string(kMinimal2D) + bodies, "s.yaml", {"fluid.density=998"});
+  ASSERT_EQ(s.bodies.size(), 2U);
+  EXPECT_EQ(s.bodies[0].motion, BodySpec::Motion::Fixed);
+  EXPECT_EQ(s.bodies[0].density, 998.0);
+  EXPECT_EQ(s.bodies[0].mass, 0.0);
+  // One that is given keeps it.
+  EXPECT_EQ(s.bodies[1].density, 0.0);
+  EXPECT_EQ(s.bodies[1].mass, 4.0);
+  expect_round_trip(s);
+  // A free body (the default motion) still needs one.
+  EXPECT_EQ(error_of([] {
+              (void)parse_scene(std::string(kMinimal2D) + R"(
+bodies:
+  - {name: box, shape: {type: box, size: [0.1, 0.1]}, position: [0.7, 0.6]}
+)",
+                                "s.yaml");
+            }),
+            "s.yaml:11: bodies.0: body 'box' needs a density or a mass (a 'fixed' body does not)");
+}
+
 // ---------------------------------------------------------------------------------------------
 // --set overrides
 
