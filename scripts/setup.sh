@@ -1,13 +1,26 @@
 #!/usr/bin/env bash
 # Installs what is missing (Debian 12 packages, a Python venv for postprocess) and builds sisph
 # into build/ (BUILD_DIR overrides; BUILD_TYPE, default Release; extra CMake args in CMAKE_ARGS).
+#   scripts/setup.sh [--with-paraview]
+# --with-paraview also installs ParaView (pvpython) and xvfb, for postprocess/render.py (not by
+# default: several hundred MB).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
 
+with_paraview=0
+for arg in "$@"; do
+  case "$arg" in
+    --with-paraview) with_paraview=1 ;;
+    -h|--help) sed -n '2,6p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    *) echo "setup.sh: unknown option '$arg' (usage: scripts/setup.sh [--with-paraview])" >&2; exit 2 ;;
+  esac
+done
+
 packages=(build-essential cmake ninja-build pkg-config git petsc-dev libhypre-dev libopenmpi-dev
           openmpi-bin libhdf5-openmpi-dev libeigen3-dev libyaml-cpp-dev libtrilinos-zoltan-dev
           libgtest-dev nlohmann-json3-dev clang-format python3 python3-venv)
+if [ "$with_paraview" -eq 1 ]; then packages+=(paraview xvfb xauth); fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -13,3 +13,11 @@ if(TARGET sisph)
                    ${postprocess_python} ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test_postprocess)
   set_tests_properties(test_postprocess PROPERTIES LABELS unit SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()
+# postprocess/render.py under pvpython (check_render.sh); skipped, with the reason, without
+# pvpython (scripts/setup.sh --with-paraview) or a display (xvfb-run).
+if(TARGET sisph)
+  add_test(NAME test_render
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_render.sh $<TARGET_FILE:sisph>
+                   ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test_render)
+  set_tests_properties(test_render PROPERTIES LABELS unit SKIP_RETURN_CODE 77 TIMEOUT 300)
+endif()
