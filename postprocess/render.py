@@ -8,7 +8,10 @@ OUT_DIR/render.png) at the last output, at the output nearest --time T, or with 
 file per output (FILE's stem with _NNNN appended). --kind keeps only fluid, wall or body
 particles (the `kind` field). 2D runs are seen from +z with a parallel projection. ParaView's
 pvpython needs a display: xvfb-run gives it one on a headless machine (scripts/setup.sh
---with-paraview installs both). A missing index or field is an error naming it (exit status 1).
+--with-paraview installs both; `-s "-screen 0 1280x1024x24"` gives Xvfb a 24-bit screen). Under
+Xvfb on a loaded machine pvpython now and then aborts with "bad X server connection" (its
+XOpenDisplay got no answer): run it again. A missing index or field is an error naming it (exit
+status 1).
 """
 import argparse
 import os
