@@ -1,11 +1,12 @@
 #!/bin/sh
 # Every plotting script of postprocess/ on the outputs of short runs (a floating box twice, a dam
-# break): each writes its PNG. Then the clear-error case of every script: a missing column or
-# file ends it with status 1 and a message naming the column or file, without a traceback.
+# break, two sisph_bench sizes): each writes its PNG. Then the clear-error case of every script:
+# a missing column or file ends it with status 1 and a message naming it, without a traceback.
 # Skipped (status 77) when PYTHON lacks numpy or matplotlib (scripts/setup.sh makes .venv).
-# usage: check_plots.sh SISPH PYTHON SOURCE_DIR DIR
+# speed_accuracy.py, which runs its own study, is checked for its error only.
+# usage: check_plots.sh SISPH SISPH_BENCH PYTHON SOURCE_DIR DIR
 set -u
-sisph=$1 py=$2 src=$3 dir=$4
+sisph=$1 bench=$2 py=$3 src=$4 dir=$5
 pp=$src/postprocess
 fail() {
   echo "FAIL: $*" >&2
@@ -30,6 +31,10 @@ run() {  # run OUT SCENE OVERRIDES...
 run box_a floating_box_2d.yaml time.end=0.01 particles.spacing=0.015
 run box_b floating_box_2d.yaml time.end=0.005 particles.spacing=0.015
 run dam dambreak_2d.yaml time.end=0.01 particles.spacing=0.05
+for n in 1500 3000; do
+  "$bench" "$src/inputs/dambreak_2d.yaml" --particles $n --steps 2 --csv bench.csv 2>bench.log ||
+    fail "sisph_bench: $(cat bench.log)"
+done
 # ok NAME PNG COMMAND...: status 0 and a non-empty PNG
 ok() {
   png=$1
@@ -45,6 +50,8 @@ ok both_probes.png "$pp/plot_probes.py" box_a=a box_b=b --png both_probes.png
 ok probes_left.png "$pp/plot_probes.py" box_a box_b --columns surface_left --png probes_left.png
 ok dam/dambreak_front.png "$pp/plot_dambreak.py" dam
 ok falling.png "$pp/plot_falling_block.py" box_a=box --png falling.png
+ok bench.png "$pp/plot_bench.py" bench.csv --out bench.png
+ok model.png "$pp/scaling_model.py" bench.csv --out model.png
 printf 'angle_deg,et_model\n10,0.8\n40,0.5\n70,0.3\n' >model.csv
 ok oblique.png "$pp/plot_oblique_impact.py" model.csv --png oblique.png
 
