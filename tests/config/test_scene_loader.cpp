@@ -124,7 +124,7 @@ TEST(SceneLoader, FullExampleHasEveryValueItGives) {
   EXPECT_EQ(s.shifting.coefficient, 0.4);
   EXPECT_EQ(s.output.interval, 0.02);
   EXPECT_FALSE(s.output.particles);
-  EXPECT_EQ(s.output.progress_every, 10);
+  EXPECT_EQ(s.output.progress_interval, 10.0);
   ASSERT_EQ(s.fluid_blocks.size(), 1U);
   EXPECT_EQ(s.fluid_blocks[0].min, (Vec3{0, 0, 0}));
   EXPECT_EQ(s.fluid_blocks[0].max, (Vec3{1, 2, 0}));
@@ -219,7 +219,7 @@ TEST(SceneLoader, DefaultsAreFilledIn2D) {
   EXPECT_EQ(s.shifting.coefficient, 0.1);
   EXPECT_EQ(s.output.interval, 0.05);
   EXPECT_TRUE(s.output.particles);
-  EXPECT_EQ(s.output.progress_every, 50);
+  EXPECT_EQ(s.output.progress_interval, 5.0);
   ASSERT_EQ(s.fluid_blocks.size(), 1U);
   EXPECT_EQ(s.fluid_blocks[0].velocity, (Vec3{0, 0, 0}));
   EXPECT_TRUE(s.walls.empty());
@@ -452,6 +452,34 @@ TEST(SceneLoader, CylinderWalls) {
                                 "s.yaml", {"particles.spacing=0.06"});
             }).find("at least the particle spacing 0.06"),
             std::string::npos);
+}
+
+TEST(SceneLoader, FixedBodyNeedsNoDensityOrMass) {
+  // A pier: motion fixed, neither density nor mass; its mass properties take the fluid's density.
+  const std::string bodies = R"(
+bodies:
+  - {name: pier, shape: {type: box, size: [0.1, 0.3]}, position: [0.7, 0.15], motion: fixed}
+  - {name: heavy, shape: {type: box, size: [0.1, 0.1]}, position: [0.7, 0.6], motion: fixed,
+     mass: 4}
+)";
+  const Scene s = parse_scene(std::string(kMinimal2D) + bodies, "s.yaml", {"fluid.density=998"});
+  ASSERT_EQ(s.bodies.size(), 2U);
+  EXPECT_EQ(s.bodies[0].motion, BodySpec::Motion::Fixed);
+  EXPECT_EQ(s.bodies[0].density, 998.0);
+  EXPECT_EQ(s.bodies[0].mass, 0.0);
+  // One that is given keeps it.
+  EXPECT_EQ(s.bodies[1].density, 0.0);
+  EXPECT_EQ(s.bodies[1].mass, 4.0);
+  expect_round_trip(s);
+  // A free body (the default motion) still needs one.
+  EXPECT_EQ(error_of([] {
+              (void)parse_scene(std::string(kMinimal2D) + R"(
+bodies:
+  - {name: box, shape: {type: box, size: [0.1, 0.1]}, position: [0.7, 0.6]}
+)",
+                                "s.yaml");
+            }),
+            "s.yaml:11: bodies.0: body 'box' needs a density or a mass (a 'fixed' body does not)");
 }
 
 // ---------------------------------------------------------------------------------------------
