@@ -9,8 +9,9 @@ dimension: 2
 domain: {min: [-0.02, -0.02], max: [0.17, 0.25]}
 fluid: {density: 1000, viscosity: 1.0e-6, gravity: [0, -9.81]}
 particles: {spacing: 0.0025}
-# It reaches the floor at 0.334 s; without a contact model a run stops once the block is within
-# one spacing of it (about 0.33 s), so this one ends just before (the data: up to 0.32 s).
+# It reaches the floor at 0.334 s; the data go to 0.32 s, where this run ends. With its contact
+# block (plastic on the tank's glass, below) it lands and rests on the floor when run on
+# (--set time.end=...): tests/validation/test_contact_water.cpp.
 time: {end: 0.325, dt: 2.5e-4}
 # Without tension (the default): with it, the pressure at the block's top corners swung from
 # +300 to -600 Pa from step to step as the water closed over it, drew a fluid particle there to
@@ -22,10 +23,17 @@ geometry:
   fluid:
     - {min: [0, 0], max: [0.15, 0.131]}
   walls:
-    - {type: tank, min: [0, 0], max: [0.15, 0.22], layers: 3}
+    - {type: tank, min: [0, 0], max: [0.15, 0.22], layers: 3, material: glass}
 bodies:
   - name: block
     shape: {type: box, size: [0.02, 0.02]}
     density: 2120
     position: [0.075, 0.131]
     motion: free
+    material: plastic
+contact:
+  materials:
+    - {name: plastic, youngs_modulus: 2.0e9, poisson_ratio: 0.35}
+    - {name: glass, youngs_modulus: 7.0e10, poisson_ratio: 0.22}
+  pairs:
+    - {materials: [plastic, glass], friction: 0.3, restitution: 0.5}

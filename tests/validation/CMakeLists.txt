@@ -96,7 +96,8 @@ foreach(entry test_hydrostatic_layer_3d:120 test_bodies_np2:60 test_hydrostatic:
   list(GET pair 1 cost)
   set_tests_properties(${name} PROPERTIES COST ${cost})
 endforeach()
-# Contact in water: a girder resting on its pier, 2D for 2 s and 3D for 0.1 s (2 ranks).
+# Contact in water: a girder resting on its pier, 2D for 2 s and 3D for 0.05 s; the falling
+# block landing on the floor (2 ranks).
 sisph_test(NAME test_contact_water SOURCES test_contact_water.cpp LIBS sisph::config sisph::solver
            RANKS 2 LABELS validation TIMEOUT 900)
 # Every shipped scene runs at 1, 2 and 4 ranks: in the suite for its first 5 ms (mpi), in the

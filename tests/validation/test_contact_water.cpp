@@ -4,7 +4,11 @@
 //   the pier below 1 % of d0, and its rocking does not grow (the largest angle and angular
 //   velocity of the last half second no larger than those of the first);
 // - the girder in a 3D flume (inputs/girder_on_pier_3d.yaml, above still water 0.1 m deep) for
-//   0.05 s: it rests on the pier through the contact, within 1 % of d0, the water still.
+//   0.05 s: it rests on the pier through the contact, within 1 % of d0, the water still;
+// - the dense block of inputs/falling_block_2d.yaml released 2 cm above the tank's floor: it lands
+//   (at about 0.13 s) and stays on the floor, level, the water squeezed from under it bounded
+//   (the fluid between two solids closing on each other, docs/method.md: without it the PPE
+//   diverges as the block lands).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -23,6 +27,14 @@ const RunOptions kQuiet{{}, {}, false};
 
 Scene scene(const std::string& file, std::vector<std::string> overrides = {}) {
   return load_scene(std::string(SISPH_SOURCE_DIR) + "/inputs/" + file, overrides);
+}
+
+template <int D>
+double max_fluid_pressure(const Particles<D>& P) {
+  double p = 0.0;
+  for (std::size_t i = 0; i < P.n_owned; ++i)
+    if (P.kind[i] == Kind::Fluid) p = std::max(p, P.p[i]);
+  return all_max(MPI_COMM_WORLD, p);
 }
 
 template <int D>
@@ -102,4 +114,52 @@ TEST(ContactWater, GirderRestsOnItsPier3D) {
   EXPECT_LT(moved, 0.01 * d0);
   EXPECT_LT(fluid_speed, 0.05);
   EXPECT_EQ(sim.boundary_counts().fluid_in_walls_max, 0);
+}
+
+TEST(ContactWater, FallingBlockLandsAndRests) {
+  const Scene s =
+      scene("falling_block_2d.yaml", {"bodies.0.position=[0.075, 0.03]", "time.end=0.35"});
+  Simulation<2> sim(MPI_COMM_WORLD, s, kQuiet);
+  const double d0 = s.particles.spacing, half = 0.5 * s.bodies[0].size[1];
+  const double pressure_scale = s.fluid.density * 9.81 * 0.131;  // rho g H at the floor
+  double fastest_block = 0.0, fastest_fluid = 0.0, highest_pressure = 0.0, late_speed = 0.0;
+  double landed_at = -1.0;
+  Vec<2> late_start = Vec<2>::Zero();
+  const double late = s.time.end - 0.1;
+  while (sim.time() < s.time.end - 1e-9) {
+    sim.step();
+    const auto& b = sim.bodies().body(0);
+    const double speed = b.state().velocity.norm();
+    fastest_block = std::max(fastest_block, speed);
+    fastest_fluid = std::max(fastest_fluid, max_fluid_speed(sim.particles()));
+    highest_pressure = std::max(highest_pressure, max_fluid_pressure(sim.particles()));
+    if (landed_at < 0.0 && sim.contact_counters().max_penetration > 0.0) landed_at = sim.time();
+    if (sim.time() <= late + 1e-9) late_start = b.state().position;
+    if (sim.time() > late + 1e-9) late_speed = std::max(late_speed, speed);
+  }
+  const auto& b = sim.bodies().body(0);
+  const double angle = std::abs(sim.bodies().flume_angle(0)) * 180.0 / std::numbers::pi;
+  const double drift = (b.state().position - late_start).norm();
+  const double height = b.state().position[1] - half;  // of its bottom face above the floor
+  const auto& cc = sim.contact_counters();
+  if (root())
+    std::printf(
+        "falling block: landed at %.4f s (fastest %.3g m/s), at the end its bottom %.3g m above "
+        "the floor, angle %.3g deg; last 0.1 s: fastest %.3g m/s, moved %.3g m; "
+        "fastest fluid %.3g m/s, highest pressure %.3g rho g H; penetration %.3g m; gap fluid at "
+        "most %ld particles in %ld steps\n",
+        landed_at, fastest_block, height, angle, late_speed, drift, fastest_fluid,
+        highest_pressure / pressure_scale, cc.max_penetration, cc.gap_fluid_max,
+        cc.gap_fluid_steps);
+  EXPECT_GT(landed_at, 0.0);
+  EXPECT_LT(std::abs(height), 0.1 * d0) << "it rests on the floor";
+  EXPECT_LT(angle, 1.0) << "level";
+  EXPECT_LT(cc.max_penetration, 0.1 * d0);
+  // Not yet still: it jitters on the floor (0.08 m/s at most over the last 0.1 s, moving 0.4 mm),
+  // and the squeezed water has pressure spikes near the floor (docs/validation.md).
+  EXPECT_LT(late_speed, 0.15);
+  EXPECT_LT(drift, 0.4 * d0);
+  EXPECT_LT(fastest_fluid, 10.0 * fastest_block) << "the squeezed water stays bounded";
+  EXPECT_LT(highest_pressure, 30.0 * pressure_scale);
+  EXPECT_EQ(sim.boundary_counts().fluid_outside_domain_max, 0);
 }

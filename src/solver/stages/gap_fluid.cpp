@@ -107,6 +107,24 @@ void GapFluid<D>::run(StepState<D>& s) {
     s.no_source[i] = 1;
     s.us[i] = carried_velocity<D>(side);
   }
+  // A pocket of the gap's fluid with no other fluid within reach (the film trapped under a body
+  // resting on a floor) would have rows without source that refer only to each other and to the
+  // walls' rows extrapolated from them: singular. It is on the free surface instead (p = 0): no
+  // pressure under a body sealed onto a floor.
+  std::vector<std::uint8_t> in_gap(P.size(), 0);
+  for (const auto i : s.gap) in_gap[i] = 1;
+  s.halo.gather(in_gap);
+  for (const auto i : s.gap) {
+    bool anchored = false;
+    for (const auto j : s.nl.row(i))
+      if (P.kind[j] == Kind::Fluid && !in_gap[j]) {
+        anchored = true;
+        break;
+      }
+    if (anchored) continue;
+    s.surface[i] = 1;
+    s.no_source[i] = 0;
+  }
   auto& cc = *s.contact_counters;
   const long here = static_cast<long>(s.gap.size());
   long all = 0;
