@@ -35,7 +35,16 @@ void read_fluid(const Reader& r, const MapView& root, Scene& s) {
 void read_particles(const Reader& r, const MapView& root, Scene& s) {
   const MapView m(r, root.need("particles"));
   m.allow_schema("particles");
-  s.particles.spacing = r.number(m.need("spacing"), kPositive);
+  const Item spacing = m.need("spacing");
+  s.particles.spacing = r.number(spacing, kPositive);
+  // No particle fits in a domain narrower than the spacing (and a tank's layers would reach
+  // infinity at spacing = 1e308): refused here, before anything is measured in spacings.
+  for (int d = 0; d < s.dimension; ++d) {
+    const double extent = s.domain.hi[d] - s.domain.lo[d];
+    if (s.particles.spacing > extent)
+      r.fail(spacing, "must be at most the domain's extent along " + std::string(kAxis[d]) + ", " +
+                          fmt(extent) + ", got " + fmt(s.particles.spacing));
+  }
   s.particles.h_factor = m.number("h_factor", s.particles.h_factor, Range{1.0, 2.5, false, false});
   s.particles.kernel = m.choice("kernel", kKernels, s.particles.kernel);
 }
@@ -56,6 +65,10 @@ void read_time(const Reader& r, const MapView& root, Scene& s) {
     r.fail(*at,
            "dt_min = " + fmt(s.time.dt_min) + " must be less than dt_max = " + fmt(s.time.dt_max));
   }
+  // A fixed step longer than the run would end it at t = dt, past time.end.
+  if (s.time.dt > s.time.end)
+    r.fail(*dt, "the fixed step must be at most time.end = " + fmt(s.time.end) + ", got " +
+                    fmt(s.time.dt));
 }
 
 void read_pressure(const Reader& r, const MapView& root, Scene& s) {
@@ -122,16 +135,40 @@ void read_shifting(const Reader& r, const MapView& root, Scene& s) {
                                      kPositive);
 }
 
+namespace {
+
+/// An output or checkpoint interval (0: none) of at least the smallest step the run can take
+/// (time.dt when fixed, else time.dt_min) and 1e-9 time.end (the recorder's tolerance): below
+/// either, the next output time, advanced by the interval until it passes t, stops moving.
+double read_interval(const Reader& r, const MapView& m, const char* key, double fallback,
+                     const TimeParams& time) {
+  const double v = m.number(key, fallback, kNonNegative);
+  const auto given = m.get(key);
+  if (!given || v == 0.0) return v;
+  const bool fixed = time.dt > 0.0;
+  const double step = fixed ? time.dt : time.dt_min;
+  if (v < step)
+    r.fail(*given, "must be 0 (none) or at least the smallest time step, " +
+                       std::string(fixed ? "time.dt" : "time.dt_min") + " = " + fmt(step) +
+                       ", got " + fmt(v));
+  if (v < 1e-9 * time.end)
+    r.fail(*given, "must be 0 (none) or at least 1e-9 time.end = " + fmt(1e-9 * time.end) +
+                       ", got " + fmt(v));
+  return v;
+}
+
+}  // namespace
+
 void read_output(const Reader& r, const MapView& root, Scene& s) {
   s.output = OutputParams{};
   const auto m = section(r, root, "output");
   if (!m) return;
-  s.output.interval = m->number("interval", s.output.interval, kNonNegative);
+  s.output.interval = read_interval(r, *m, "interval", s.output.interval, s.time);
   s.output.particles = m->boolean("particles", s.output.particles);
   s.output.progress_interval =
       m->number("progress_interval", s.output.progress_interval, kNonNegative);
   s.output.checkpoint_interval =
-      m->number("checkpoint_interval", s.output.checkpoint_interval, kNonNegative);
+      read_interval(r, *m, "checkpoint_interval", s.output.checkpoint_interval, s.time);
 }
 
 }  // namespace sisph::config

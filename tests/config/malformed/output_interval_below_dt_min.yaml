@@ -1,0 +1,15 @@
+# expect: output.interval: must be 0 (none) or at least the smallest time step, time.dt_min = 1e-08, got 1e-15
+dimension: 2
+domain:
+  min: [0, 0]
+  max: [1, 1]
+particles:
+  spacing: 0.05
+time:
+  end: 0.1
+geometry:
+  fluid:
+    - min: [0, 0]
+      max: [0.5, 0.5]
+output:
+  interval: 1e-15  # <- error
