@@ -142,6 +142,66 @@ WallSpec read_cylinder_wall(const Reader& r, const MapView& m, const Scene& s) {
   return wall;
 }
 
+/// The particles of a fluid block: none where it is narrower than half the spacing along an axis
+/// (its lattice rounds the extent to whole spacings), and none where another block overlaps it,
+/// since both would put particles at the same places (blocks may touch; docs/scene-reference.md).
+void check_fluid_block(const Reader& r, const Item& b, const std::vector<Item>& items,
+                       const Scene& s) {
+  const int dim = s.dimension;
+  const double d0 = s.particles.spacing;
+  const FluidBlock& fb = s.fluid_blocks.back();
+  for (int d = 0; d < dim; ++d) {
+    const double extent = fb.max[d] - fb.min[d];
+    if (extent / d0 < 0.5)  // the lattice's llround(extent / d0) points: none
+      r.fail(b, "the block is " + fmt_coordinate(extent) + " wide along " + kAxis[d] +
+                    ", less than half of particles.spacing = " + fmt(d0) +
+                    ": it would hold no particle");
+  }
+  const double eps = 1e-9 * d0;
+  for (std::size_t o = 0; o + 1 < s.fluid_blocks.size(); ++o) {
+    const FluidBlock& other = s.fluid_blocks[o];
+    bool overlap = true;
+    for (int d = 0; d < dim; ++d)
+      overlap =
+          overlap && std::min(fb.max[d], other.max[d]) - std::max(fb.min[d], other.min[d]) > eps;
+    if (overlap)
+      r.fail(b, "overlaps " + items[o].path + " (" + vec(other.min, dim) + " to " +
+                    vec(other.max, dim) +
+                    "): both would put particles at the same places; let the blocks touch "
+                    "instead");
+  }
+}
+
+/// A fluid block must not reach into a tank's layers (the shell of `layers` spacings outside its
+/// min/max, open at the top when open_top): its particles there would sit inside the wall.
+void check_fluid_in_tanks(const Reader& r, const std::vector<Item>& items, const Scene& s) {
+  const int dim = s.dimension;
+  const double d0 = s.particles.spacing, eps = 1e-9 * d0;
+  for (std::size_t w = 0; w < s.walls.size(); ++w) {
+    const WallSpec& ws = s.walls[w];
+    if (ws.type != WallSpec::Type::Tank) continue;
+    const double t = ws.layers * d0;
+    for (std::size_t b = 0; b < s.fluid_blocks.size(); ++b) {
+      const FluidBlock& fb = s.fluid_blocks[b];
+      bool meets = true, in_layers = false;
+      for (int d = 0; d < dim; ++d) {
+        const bool open = ws.open_top && d == dim - 1;
+        const double lo = std::max(fb.min[d], ws.min[d] - t);
+        const double hi = std::min(fb.max[d], open ? ws.max[d] : ws.max[d] + t);
+        meets = meets && hi - lo > eps;
+        in_layers = in_layers || lo < ws.min[d] - eps || (!open && hi > ws.max[d] + eps);
+      }
+      if (meets && in_layers)
+        r.fail(items[b], "reaches into the layers of geometry.walls." + std::to_string(w) +
+                             " (a tank with inner faces " + vec(ws.min, dim) + " to " +
+                             vec(ws.max, dim) +
+                             " and layers * particles.spacing = " + fmt_coordinate(t) +
+                             " outside them): its particles there would sit inside the "
+                             "wall");
+    }
+  }
+}
+
 }  // namespace
 
 void read_geometry(const Reader& r, const MapView& root, Scene& s) {
@@ -152,6 +212,7 @@ void read_geometry(const Reader& r, const MapView& root, Scene& s) {
   const Item fluid = g.need("fluid");
   const auto blocks = r.list(fluid);
   if (blocks.empty()) r.fail(fluid, "at least one fluid block is required");
+  std::vector<Item> block_items;
   for (const Item& b : blocks) {
     const MapView m(r, b);
     m.allow_schema("geometry.fluid.#");
@@ -165,6 +226,8 @@ void read_geometry(const Reader& r, const MapView& root, Scene& s) {
     check_inside(r, max_item, block.max, s.domain, dim);
     if (const auto v = m.get("velocity")) block.velocity = r.vector(*v, dim);
     s.fluid_blocks.push_back(block);
+    block_items.push_back(b);
+    check_fluid_block(r, b, block_items, s);
   }
 
   if (const auto walls = g.get("walls")) {
@@ -217,5 +280,6 @@ void read_geometry(const Reader& r, const MapView& root, Scene& s) {
       s.walls.push_back(wall);
     }
   }
+  check_fluid_in_tanks(r, block_items, s);
 }
 }  // namespace sisph::config

@@ -276,6 +276,7 @@ TEST(SceneLoader, RoundTripIsExactForAwkwardValues) {
   tank.slip = 0.65;
   tank.motion = fall;
   s.walls.push_back(tank);
+  s.fluid_blocks[0].min = tank.min;  // in the tank: a block reaching into its layers is refused
   WallSpec box;
   box.type = WallSpec::Type::Box;
   box.min = {0.2, 0.2, 0.2};
@@ -394,7 +395,7 @@ TEST(SceneLoader, NumberAndBooleanSpellings) {
 TEST(SceneLoader, TypeSpecificKeysAreAcceptedForTheirType) {
   const Scene s = parse_scene(std::string(kMinimal2D) + R"(
   walls:
-    - {type: tank, min: [0.1, 0.1], max: [0.9, 0.9], layers: 2, open_top: no}
+    - {type: tank, min: [0.55, 0.55], max: [0.9, 0.9], layers: 2, open_top: no}
 probes:
   - {name: f, type: front}
   - {name: h, type: height, x: 0.5}
