@@ -2,7 +2,11 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <cstdio>
+#include <fstream>
 #include <functional>
+#include <string>
+#include <vector>
 
 #include "sisph/core/error.hpp"
 #include "sisph/core/mpi.hpp"
@@ -90,6 +94,118 @@ Lattice<D> lattice_over(const Vec<D>& origin, const Vec<D>& lo, const Vec<D>& hi
   return Lattice<D>(a, b, d0);
 }
 
+/// "FILE: " for messages about a scene that came from a file.
+std::string where(const Scene& scene) {
+  return scene.source_file.empty() ? std::string() : scene.source_file + ": ";
+}
+
+std::string fmt_g(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.3g", v);
+  return b;
+}
+
+/// This machine's memory in bytes (MemTotal in /proc/meminfo), 0 when unknown.
+double machine_memory() {
+  std::ifstream in("/proc/meminfo");
+  std::string key, unit;
+  double kib = 0.0;
+  while (in >> key >> kib >> unit)
+    if (key == "MemTotal:") return kib * 1024.0;
+  return 0.0;
+}
+
+/// What a particle costs at least (its fields, neighbour list and PPE row are several times
+/// more): the figure of the memory check in docs/reliability.md.
+constexpr double kBytesPerParticle = 1024.0;
+
+/// Refuses, before anything is allocated, a spacing whose lattices cannot fit in memory: the
+/// points the generator visits (every lattice it walks, in floating point, so that no count
+/// overflows), shared among the ranks, at kBytesPerParticle each, against this machine's memory.
+template <int D>
+void check_particle_budget(const Scene& scene, const std::vector<rigid::Shape<D>>& bodies,
+                           int ranks) {
+  const double d0 = scene.particles.spacing;
+  const auto cells = [&](const Vec3& lo, const Vec3& hi, double pad) {
+    double n = 1.0;
+    for (int k = 0; k < D; ++k) n *= std::max(1.0, std::ceil((hi[k] - lo[k] + 2.0 * pad) / d0));
+    return n;
+  };
+  double total = 0.0;
+  for (const auto& fb : scene.fluid_blocks) total += cells(fb.min, fb.max, 0.0);
+  for (const auto& w : scene.walls) {
+    if (w.type == WallSpec::Type::Cylinder) {
+      Vec3 lo = w.centre, hi = w.centre;
+      if (D == 3) {
+        lo[w.cylinder_axis] = w.extent[0];
+        hi[w.cylinder_axis] = w.extent[1];
+      }
+      total += cells(lo, hi, w.radius + d0);
+    } else {
+      total += cells(w.min, w.max, w.type == WallSpec::Type::Tank ? w.layers * d0 : 0.0);
+    }
+  }
+  for (const auto& b : bodies) {
+    const auto [lo, hi] = rigid::bounds<D>(b);
+    double n = 1.0;
+    for (int k = 0; k < D; ++k) n *= std::max(1.0, std::ceil((hi[k] - lo[k]) / d0));
+    total += n;
+  }
+  const double memory = machine_memory();
+  const double per_rank = total / ranks;
+  const bool too_many = !(total < 4e18) || (memory > 0.0 && per_rank * kBytesPerParticle > memory);
+  if (!too_many) return;
+  const bool finite = std::isfinite(per_rank);
+  throw InputError(where(scene) + "particles.spacing = " + fmt_g(d0) + " would make " +
+                   (finite ? "about " + fmt_g(total) : std::string("more than 1e308")) +
+                   " particles, " + (finite ? fmt_g(per_rank) : std::string("as many")) +
+                   " on each of " + std::to_string(ranks) + " rank(s): at " +
+                   std::to_string(static_cast<int>(kBytesPerParticle / 1024.0)) + " KiB" +
+                   " a particle (a lower bound) more than this machine's memory, " +
+                   fmt_g(memory / 1073741824.0) + " GiB (MemTotal in /proc/meminfo)");
+}
+
+/// Every fluid block holds a fluid particle (somewhere on some rank): one that walls or bodies
+/// cover entirely would silently be missing from the run.
+void check_fluid_blocks(MPI_Comm comm, const Scene& scene, std::vector<std::int64_t> counts) {
+  std::vector<std::int64_t> global(counts.size(), 0);
+  MPI_Allreduce(counts.data(), global.data(), static_cast<int>(counts.size()), MPI_INT64_T, MPI_SUM,
+                comm);
+  for (std::size_t b = 0; b < global.size(); ++b)
+    if (global[b] == 0)
+      throw InputError(where(scene) + "geometry.fluid." + std::to_string(b) +
+                       ": the block holds no fluid particle at particles.spacing = " +
+                       fmt_g(scene.particles.spacing) +
+                       " (walls or bodies cover every lattice point in it)");
+}
+
+/// Bodies: their particles on a lattice in the shape frame, placed by the initial pose; each
+/// keeps its body-frame position (relative to the centre of mass). This rank's share of each,
+/// numbered from `base` on.
+template <int D>
+void emit_bodies(const Scene& scene, const std::vector<rigid::Shape<D>>& shapes, int rank, int size,
+                 Particles<D>& out, std::int64_t& base) {
+  const double d0 = scene.particles.spacing;
+  for (std::size_t b = 0; b < scene.bodies.size(); ++b) {
+    const auto& bs = scene.bodies[b];
+    const auto body = make_body<D>(bs);
+    const auto pts = rigid::body_particles(shapes[b], d0, bs.layers);
+    // Without particles the body meets no fluid and no wall: it would fall through everything.
+    if (pts.empty())
+      throw InputError(where(scene) + "bodies." + std::to_string(b) + " ('" + bs.name +
+                       "'): the body gets no particle at particles.spacing = " + fmt_g(d0) +
+                       " (it is smaller than the spacing)");
+    const auto n = static_cast<std::int64_t>(pts.size());
+    const std::int64_t first = n * rank / size, last = n * (rank + 1) / size;
+    for (std::int64_t i = first; i < last; ++i) {
+      const Vec<D> r = pts[static_cast<std::size_t>(i)] - body.com_offset();
+      out.push_back(body.position_of(r), body.velocity_of(r), 0.0, base + i, Kind::Body,
+                    static_cast<std::int32_t>(b), r);
+    }
+    base += n;
+  }
+}
+
 }  // namespace
 
 template <int D>
@@ -114,6 +230,7 @@ Particles<D> generate_particles(MPI_Comm comm, const Scene& scene) {
   const double eps = 1e-9 * d0;
   std::vector<rigid::Shape<D>> body_shapes;
   for (const auto& b : scene.bodies) body_shapes.push_back(body_shape<D>(b));
+  check_particle_budget<D>(scene, body_shapes, size);
   std::vector<WallShape<D>> shapes;
   for (const auto& w : scene.walls) shapes.push_back(wall_shape<D>(scene, w));
   // A cylinder's particles: the lattice points in its solid or on its surface (up to eps), so
@@ -132,12 +249,16 @@ Particles<D> generate_particles(MPI_Comm comm, const Scene& scene) {
       if (rigid::inside(body_shapes[b], body_frame<D>(scene.bodies[b], p))) return true;
     return false;
   };
+  std::vector<std::int64_t> fluid_counts;
   for (std::size_t b = 0; b < scene.fluid_blocks.size(); ++b) {
     const auto& fb = scene.fluid_blocks[b];
+    const std::size_t before = out.size();
     emit_lattice(Lattice<D>(to_vec<D>(fb.min), to_vec<D>(fb.max), d0), Kind::Fluid,
                  static_cast<std::int32_t>(b), to_vec<D>(fb.velocity),
                  [&](const Vec<D>& p) { return !in_wall_box(p); });
+    fluid_counts.push_back(static_cast<std::int64_t>(out.size() - before));
   }
+  check_fluid_blocks(comm, scene, fluid_counts);
   for (std::size_t w = 0; w < scene.walls.size(); ++w) {
     const auto& ws = scene.walls[w];
     const Vec<D> lo = to_vec<D>(ws.min), hi = to_vec<D>(ws.max);
@@ -187,21 +308,7 @@ Particles<D> generate_particles(MPI_Comm comm, const Scene& scene) {
                    });
     }
   }
-  // Bodies: their particles on a lattice in the shape frame, placed by the initial pose; each
-  // keeps its body-frame position (relative to the centre of mass).
-  for (std::size_t b = 0; b < scene.bodies.size(); ++b) {
-    const auto& bs = scene.bodies[b];
-    const auto body = make_body<D>(bs);
-    const auto pts = rigid::body_particles(body_shapes[b], d0, bs.layers);
-    const auto n = static_cast<std::int64_t>(pts.size());
-    const std::int64_t first = n * rank / size, last = n * (rank + 1) / size;
-    for (std::int64_t i = first; i < last; ++i) {
-      const Vec<D> r = pts[static_cast<std::size_t>(i)] - body.com_offset();
-      out.push_back(body.position_of(r), body.velocity_of(r), 0.0, base + i, Kind::Body,
-                    static_cast<std::int32_t>(b), r);
-    }
-    base += n;
-  }
+  emit_bodies<D>(scene, body_shapes, rank, size, out, base);
   out.n_owned = out.size();
   // The first partition's balance, before a neighbour list measures the work (the solver does
   // from the first step on): a wall or body particle weighs a fifth of a fluid particle.

@@ -41,6 +41,28 @@ if(TARGET sisph)
                    ${CMAKE_SOURCE_DIR}/inputs/hydrostatic_2d.yaml ${CMAKE_BINARY_DIR}/app_provenance
                    ${CMAKE_SOURCE_DIR})
   set_tests_properties(app_provenance_commit PROPERTIES LABELS unit)
+  # Bad input found after parsing (particle generation, PETSc options): exit 2 at 1 and 2 ranks,
+  # one message naming the key or option (docs/reliability.md, "Bad input").
+  set(hydrostatic ${CMAKE_SOURCE_DIR}/inputs/hydrostatic_2d.yaml)
+  set(short --set time.end=0.002 --set output.interval=0)
+  function(sisph_input_error name fragment)
+    add_test(NAME app_input_error_${name}
+             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/app_input_error.sh $<TARGET_FILE:sisph>
+                     "${MPIEXEC_EXECUTABLE} --oversubscribe"
+                     ${CMAKE_BINARY_DIR}/app_input_error_${name} "${fragment}" ${ARGN})
+    set_tests_properties(app_input_error_${name} PROPERTIES LABELS mpi PROCESSORS 2)
+  endfunction()
+  sisph_input_error(spacing_too_small_for_memory "particles.spacing = 1e-05 would make about"
+                    check ${hydrostatic} --set particles.spacing=1e-5)
+  sisph_input_error(spacing_1e-300 "particles.spacing = 1e-300 would make more than 1e308"
+                    check ${hydrostatic} --set particles.spacing=1e-300)
+  sisph_input_error(fluid_block_inside_a_wall "geometry.fluid.0: the block holds no fluid particle"
+                    check ${hydrostatic}
+                    --set "geometry.walls.1={type: box, min: [0, 0], max: [0.4, 0.4]}")
+  sisph_input_error(body_smaller_than_spacing
+                    "bodies.0 ('pebble'): the body gets no particle at particles.spacing = 0.01"
+                    check ${hydrostatic} --set "bodies.0={name: pebble, shape: {type: sphere, \
+radius: 0.001}, density: 2000, position: [0.2, 0.2]}")
   add_test(NAME app_bad_scene_exit_2
            COMMAND sh -c "$<TARGET_FILE:sisph> check ${CMAKE_SOURCE_DIR}/inputs/dambreak_2d.yaml --set particles.spcing=1; test $? -eq 2")
   set_tests_properties(app_bad_scene_exit_2 PROPERTIES LABELS unit)
