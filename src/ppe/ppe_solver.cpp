@@ -4,11 +4,13 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <cstddef>
 #include <cstdio>
 #include <limits>
 #include <memory>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -25,6 +27,13 @@ void check(PetscErrorCode ierr, const char* what) {
                    std::to_string(static_cast<int>(ierr)) + ")");
 }
 
+/// The options configure() set itself (default_option): left out of the unused-option check,
+/// since a user's -ppe_pc_type may make them moot.
+std::vector<std::string>& own_options() {
+  static std::vector<std::string> names;
+  return names;
+}
+
 /// Sets an option under the `ppe_` prefix unless the user gave it. Returns the full name when
 /// it set it, empty otherwise.
 std::string default_option(const char* name, const char* value) {
@@ -33,7 +42,65 @@ std::string default_option(const char* name, const char* value) {
   if (set) return {};
   const std::string full = std::string("-ppe_") + (name + 1);
   check(PetscOptionsSetValue(nullptr, full.c_str(), value), "PetscOptionsSetValue");
+  auto& own = own_options();
+  if (std::find(own.begin(), own.end(), full) == own.end()) own.push_back(full);
   return full;
+}
+
+/// The -ppe_ options in the database with their values (" -ppe_ksp_type foo"), those sisph set
+/// itself left out.
+std::string user_ppe_options() {
+  std::istringstream all(petsc_options_in_effect());
+  std::string token, out;
+  bool in_ppe = false;
+  const auto& own = own_options();
+  while (all >> token) {
+    if (token.rfind('-', 0) == 0 && !(token.size() > 1 && std::isdigit(token[1]))) {
+      in_ppe =
+          token.rfind("-ppe_", 0) == 0 && std::find(own.begin(), own.end(), token) == own.end();
+    }
+    if (in_ppe) out += " " + token;
+  }
+  return out;
+}
+
+/// KSPSetFromOptions with PETSc's traceback off: it fails only on the user's options (an unknown
+/// type, a value of the wrong form), which is bad input, not a failure of the run.
+void set_from_options(KSP ksp) {
+  check(PetscPushErrorHandler(PetscReturnErrorHandler, nullptr), "PetscPushErrorHandler");
+  const PetscErrorCode ierr = KSPSetFromOptions(ksp);
+  check(PetscPopErrorHandler(), "PetscPopErrorHandler");
+  if (ierr == 0) return;
+  const char* text = nullptr;
+  char* specific = nullptr;
+  PetscErrorMessage(ierr, &text, &specific);
+  throw InputError(std::string("a PETSc option of the pressure solver is not valid: ") +
+                   (specific && *specific ? specific : (text ? text : "")) + " (PETSc error " +
+                   std::to_string(static_cast<int>(ierr)) +
+                   "; the -ppe_ options given:" + user_ppe_options() + ")");
+}
+
+/// Every -ppe_ option given is one the pressure solver read: a misspelt one (-ppe_ksp_tyep)
+/// would otherwise be ignored without a word. Called after a first solve, when the KSP and its
+/// preconditioner have read theirs; the same on every rank (the options are).
+void check_unused_options() {
+  PetscInt n = 0;
+  char** names = nullptr;
+  char** values = nullptr;
+  check(PetscOptionsLeftGet(nullptr, &n, &names, &values), "PetscOptionsLeftGet");
+  std::string unused;
+  for (PetscInt i = 0; i < n; ++i) {
+    const std::string name = std::string("-") + names[i];
+    if (name.rfind("-ppe_", 0) != 0) continue;
+    const auto& own = own_options();
+    if (std::find(own.begin(), own.end(), name) != own.end()) continue;
+    if (unused.empty()) unused = name;
+  }
+  check(PetscOptionsLeftRestore(nullptr, &n, &names, &values), "PetscOptionsLeftRestore");
+  if (!unused.empty())
+    throw InputError("the PETSc option " + unused +
+                     " was not used by the pressure solver (misspelt, or not an option of its "
+                     "Krylov method or preconditioner)");
 }
 
 struct Events {
@@ -143,8 +210,9 @@ struct PpeSolver::Impl {
   /// xsol.
   void finish_pinned(double b_row, std::span<double> xsol);
   std::vector<std::string> scene_options;  ///< options configure() set for this KSP alone
-  int solves_since_setup = 0;  ///< solves with the current preconditioner (0: none set up)
-  std::uint64_t row_key = 0;   ///< LinearSystem::row_key of the current preconditioner's setup
+  int solves_since_setup = 0;    ///< solves with the current preconditioner (0: none set up)
+  bool options_checked = false;  ///< check_unused_options() ran after this solver's first solve
+  std::uint64_t row_key = 0;     ///< LinearSystem::row_key of the current preconditioner's setup
 
   /// A new KSP (the options prefix ppe_; configure() sets it up for its system); the last one
   /// freed.
@@ -223,7 +291,7 @@ struct PpeSolver::Impl {
     check(KSPSetTolerances(ksp, params.rtol, params.atol, PETSC_DEFAULT, params.max_iterations),
           "KSPSetTolerances");
     check(KSPSetInitialGuessNonzero(ksp, PETSC_TRUE), "KSPSetInitialGuessNonzero");
-    check(KSPSetFromOptions(ksp), "KSPSetFromOptions");
+    set_from_options(ksp);
     for (const std::string& o : scene_options)
       if (!o.empty()) check(PetscOptionsClearValue(nullptr, o.c_str()), "PetscOptionsClearValue");
     scene_options.clear();
@@ -261,6 +329,10 @@ void PpeSolver::Impl::run_ksp(SolveStats& st, Vec rhs, Vec sol) {
   PetscLogEventBegin(events().solve, 0, 0, 0, 0);
   check(KSPSolve(m.ksp, rhs, sol), "KSPSolve");
   PetscLogEventEnd(events().solve, 0, 0, 0, 0);
+  if (!m.options_checked) {
+    check_unused_options();
+    m.options_checked = true;
+  }
   st.solve_seconds += MPI_Wtime() - t2;
 
   PetscInt its = 0;

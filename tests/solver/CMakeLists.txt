@@ -63,6 +63,11 @@ if(TARGET sisph)
                     "bodies.0 ('pebble'): the body gets no particle at particles.spacing = 0.01"
                     check ${hydrostatic} --set "bodies.0={name: pebble, shape: {type: sphere, \
 radius: 0.001}, density: 2000, position: [0.2, 0.2]}")
+  sisph_input_error(ppe_unknown_ksp_type
+                    "Unable to find requested KSP type foo (PETSc error 86; the -ppe_ options given: -ppe_ksp_type foo)"
+                    run ${hydrostatic} ${short} -ppe_ksp_type foo)
+  sisph_input_error(ppe_misspelt_option "the PETSc option -ppe_ksp_tyep was not used"
+                    run ${hydrostatic} ${short} -ppe_ksp_tyep cg)
   add_test(NAME app_bad_scene_exit_2
            COMMAND sh -c "$<TARGET_FILE:sisph> check ${CMAKE_SOURCE_DIR}/inputs/dambreak_2d.yaml --set particles.spcing=1; test $? -eq 2")
   set_tests_properties(app_bad_scene_exit_2 PROPERTIES LABELS unit)
