@@ -286,6 +286,10 @@ struct Simulation<D>::Impl {
       throw detail::StopError(std::string(e.what()) + " " + state.where());
     }
     r.dt = choose_dt();
+    // The last step ends at time.end: shortened when the chosen one would pass it by more than
+    // the loop's tolerance (a run whose steps add up to time.end is left as it was).
+    const double end = scene.time.end;
+    if (r.t + r.dt > end + 1e-9 * end) r.dt = end - r.t;
     state.begin(r.t, r.dt, r.nstep);
     for (auto& stage : stages) (*stage)(state);
     r.t += r.dt;

@@ -68,6 +68,11 @@ radius: 0.001}, density: 2000, position: [0.2, 0.2]}")
                     run ${hydrostatic} ${short} -ppe_ksp_type foo)
   sisph_input_error(ppe_misspelt_option "the PETSc option -ppe_ksp_tyep was not used"
                     run ${hydrostatic} ${short} -ppe_ksp_tyep cg)
+  # A fixed dt that does not divide time.end: the run ends at time.end.
+  add_test(NAME app_ends_at_end_time
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/app_ends_at_end_time.sh $<TARGET_FILE:sisph>
+                   ${hydrostatic} ${CMAKE_BINARY_DIR}/app_ends_at_end_time)
+  set_tests_properties(app_ends_at_end_time PROPERTIES LABELS unit)
   add_test(NAME app_bad_scene_exit_2
            COMMAND sh -c "$<TARGET_FILE:sisph> check ${CMAKE_SOURCE_DIR}/inputs/dambreak_2d.yaml --set particles.spcing=1; test $? -eq 2")
   set_tests_properties(app_bad_scene_exit_2 PROPERTIES LABELS unit)
