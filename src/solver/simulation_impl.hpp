@@ -275,7 +275,8 @@ struct Simulation<D>::Impl {
   }
 
   /// One step: neighbours, the time step, then the scene's stages in order (stages::plan).
-  void step() {
+  /// to_end (run()): a step that would pass time.end is shortened to end there.
+  void step(bool to_end = false) {
     auto& r = run_state;
     state.t = r.t;
     state.dt = r.dt;
@@ -287,9 +288,10 @@ struct Simulation<D>::Impl {
     }
     r.dt = choose_dt();
     // The last step ends at time.end: shortened when the chosen one would pass it by more than
-    // the loop's tolerance (a run whose steps add up to time.end is left as it was).
+    // the loop's tolerance (a run whose steps add up to time.end is left as it was). Steps taken
+    // one by one (Simulation::step, the tests) may go on past the end unchanged.
     const double end = scene.time.end;
-    if (r.t + r.dt > end + 1e-9 * end) r.dt = end - r.t;
+    if (to_end && r.t + r.dt > end + 1e-9 * end) r.dt = end - r.t;
     state.begin(r.t, r.dt, r.nstep);
     for (auto& stage : stages) (*stage)(state);
     r.t += r.dt;
@@ -300,7 +302,7 @@ struct Simulation<D>::Impl {
     recorder.start();
     try {
       while (run_state.t < scene.time.end - 1e-9 * scene.time.end) {
-        step();
+        step(true);
         recorder.after_step();
       }
     } catch (const detail::StopError& e) {
