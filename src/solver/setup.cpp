@@ -121,10 +121,12 @@ constexpr double kBytesPerParticle = 1024.0;
 
 /// Refuses, before anything is allocated, a spacing whose lattices cannot fit in memory: the
 /// points the generator visits (every lattice it walks, in floating point, so that no count
-/// overflows), shared among the ranks, at kBytesPerParticle each, against this machine's memory.
+/// overflows), shared among the ranks, at kBytesPerParticle each, against this machine's memory
+/// (the smallest of the ranks' MemTotal). Collective.
 template <int D>
-void check_particle_budget(const Scene& scene, const std::vector<rigid::Shape<D>>& bodies,
-                           int ranks) {
+void check_particle_budget(MPI_Comm comm, const Scene& scene,
+                           const std::vector<rigid::Shape<D>>& bodies) {
+  const int ranks = comm_size(comm);
   const double d0 = scene.particles.spacing;
   const auto cells = [&](const Vec3& lo, const Vec3& hi, double pad) {
     double n = 1.0;
@@ -151,7 +153,10 @@ void check_particle_budget(const Scene& scene, const std::vector<rigid::Shape<D>
     for (int k = 0; k < D; ++k) n *= std::max(1.0, std::ceil((hi[k] - lo[k]) / d0));
     total += n;
   }
-  const double memory = machine_memory();
+  // The smallest node's memory, so that every rank decides alike (collective).
+  const double mine = machine_memory();
+  double memory = 0.0;
+  MPI_Allreduce(&mine, &memory, 1, MPI_DOUBLE, MPI_MIN, comm);
   const double per_rank = total / ranks;
   const bool too_many = !(total < 4e18) || (memory > 0.0 && per_rank * kBytesPerParticle > memory);
   if (!too_many) return;
@@ -230,7 +235,7 @@ Particles<D> generate_particles(MPI_Comm comm, const Scene& scene) {
   const double eps = 1e-9 * d0;
   std::vector<rigid::Shape<D>> body_shapes;
   for (const auto& b : scene.bodies) body_shapes.push_back(body_shape<D>(b));
-  check_particle_budget<D>(scene, body_shapes, size);
+  check_particle_budget<D>(comm, scene, body_shapes);
   std::vector<WallShape<D>> shapes;
   for (const auto& w : scene.walls) shapes.push_back(wall_shape<D>(scene, w));
   // A cylinder's particles: the lattice points in its solid or on its surface (up to eps), so
