@@ -90,7 +90,8 @@ foreach(entry test_hydrostatic_layer_3d:120 test_bodies_np2:60 test_hydrostatic:
         test_channel_flows:50 test_bodies_3d_np2:60 test_hydrostatic_3d_np2:40
         test_wall_penetration_np4:37 test_wall_penetration_np1:30
         test_body_ranks_np4:27 test_dambreak:25 test_submerged_box:16 test_submerged_cylinder:15
-        test_body_flow_np2:14 test_body_surge:30 test_hydrostatic_shifting:12 test_light_box:100)
+        test_body_flow_np2:14 test_body_surge:30 test_hydrostatic_shifting:12 test_light_box:100
+        test_contact_water_np2:90)
   string(REPLACE ":" ";" pair ${entry})
   list(GET pair 0 name)
   list(GET pair 1 cost)
