@@ -90,8 +90,7 @@ foreach(entry test_hydrostatic_layer_3d:120 test_bodies_np2:60 test_hydrostatic:
         test_channel_flows:50 test_bodies_3d_np2:60 test_hydrostatic_3d_np2:40
         test_wall_penetration_np4:37 test_wall_penetration_np1:30
         test_body_ranks_np4:27 test_dambreak:25 test_submerged_box:16 test_submerged_cylinder:15
-        test_body_flow_np2:14 test_body_surge:30 test_hydrostatic_shifting:12 test_light_box:100
-        test_contact_water_np2:90)
+        test_body_flow_np2:14 test_body_surge:30 test_hydrostatic_shifting:12 test_light_box:100)
   string(REPLACE ":" ";" pair ${entry})
   list(GET pair 0 name)
   list(GET pair 1 cost)
@@ -101,6 +100,7 @@ endforeach()
 # block landing on the floor (2 ranks).
 sisph_test(NAME test_contact_water SOURCES test_contact_water.cpp LIBS sisph::config sisph::solver
            RANKS 2 LABELS validation TIMEOUT 900)
+set_tests_properties(test_contact_water_np2 PROPERTIES COST 90)
 # Every shipped scene runs at 1, 2 and 4 ranks: in the suite for its first 5 ms (mpi), in the
 # long tier to its end time at the shipped resolution (long).
 file(GLOB shipped_scenes ${CMAKE_SOURCE_DIR}/inputs/*.yaml)
