@@ -135,6 +135,7 @@ void GapFluid<D>::run(StepState<D>& s) {
 
 template <int D>
 void GapMotion<D>::run(StepState<D>& s) {
+  if (s.gap.empty()) return;  // this rank's, and nothing collective below
   auto& P = s.P;
   const double tt = s.t + s.dt, limit = 0.5 * s.c.d0;
   const WallSet<D> w = walls_at(s, tt);  // walls and bodies at t + dt
