@@ -109,18 +109,21 @@ void BodyCoupling<D>::fill_motion(SurfaceMotion<D>& motion, std::span<const Kind
 template <int D>
 void BodyCoupling<D>::compute_loads(MPI_Comm comm, std::span<const Kind> kind,
                                     std::span<const std::int32_t> tag, std::span<const Vec<D>> xb,
-                                    std::span<const double> p, const SurfaceMotion<D>& motion,
-                                    std::size_t n_owned) {
-  std::vector<double> local(bodies_.size() * nq, 0.0);
+                                    std::span<const double> p, std::span<const std::uint8_t> wet,
+                                    const SurfaceMotion<D>& motion, std::size_t n_owned) {
+  // Per body its force and torque, then the number of its wet particles.
+  constexpr std::size_t per = nq + 1;
+  std::vector<double> local(bodies_.size() * per, 0.0);
   const double area = std::pow(d0_, D - 1);
   for (std::size_t i = 0; i < n_owned; ++i) {
     if (kind[i] != Kind::Body) continue;
     const auto b = static_cast<std::size_t>(tag[i]);
+    if (wet[i]) local[b * per + nq] += 1.0;
     const auto& body = trial_[b];
     const Mat<D> R = body.rotation();
     const Vec<D> xw = body.position_of(xb[i]);
     const Vec<D> g_a = gravity_ - motion.acceleration[i];
-    double* out = local.data() + b * nq;
+    double* out = local.data() + b * per;
     for (int k = 0; k < D; ++k)
       for (int sgn : {-1, 1}) {
         Vec<D> e = Vec<D>::Zero();
@@ -142,8 +145,15 @@ void BodyCoupling<D>::compute_loads(MPI_Comm comm, std::span<const Kind> kind,
         }
       }
   }
-  MPI_Allreduce(local.data(), hydro_.data(), static_cast<int>(local.size()), MPI_DOUBLE, MPI_SUM,
+  std::vector<double> all(local.size(), 0.0);
+  MPI_Allreduce(local.data(), all.data(), static_cast<int>(local.size()), MPI_DOUBLE, MPI_SUM,
                 comm);
+  // A body with no wet particle is in the air and carries no water load. Its particles' p = 0,
+  // carried to their faces along the hydrostatic gradient, would lift it: rho0 |g| d0 / 2 on its
+  // top and bottom faces alike, rho0 |g| d0 per metre of width (docs/rigid-bodies.md).
+  for (std::size_t b = 0; b < bodies_.size(); ++b)
+    for (std::size_t c = 0; c < nq; ++c)
+      hydro_[b * nq + c] = all[b * per + nq] > 0.0 ? all[b * per + c] : 0.0;
 }
 
 template <int D>

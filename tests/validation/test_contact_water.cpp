@@ -3,6 +3,7 @@
 //   (inputs/girder_on_pier_2d.yaml, dt = 0.0005 s): it stays put for 2 s, its penetration into
 //   the pier below 1 % of d0, and its rocking does not grow (the largest angle and angular
 //   velocity of the last half second no larger than those of the first);
+// - the same girder with its water drained away: no water load on it in the air;
 // - the girder in a 3D flume (inputs/girder_on_pier_3d.yaml, above still water 0.1 m deep) for
 //   0.05 s: it rests on the pier through the contact, within 1 % of d0, the water still;
 // - the dense block of inputs/falling_block_2d.yaml released 2 cm above the tank's floor: it lands
@@ -90,6 +91,27 @@ TEST(ContactWater, GirderRestsOnItsPier) {
   EXPECT_LE(late_spin, std::max(early_spin, 1e-3));
   EXPECT_LT(fluid_speed, 0.05);  // still water stays still
   EXPECT_EQ(sim.boundary_counts().fluid_in_walls_max, 0);
+}
+
+// The same girder with its water drained to a pond at the tank's far corner, out of its reach:
+// in the air, no face of it carries a pressure (a dry particle's p = 0 carried to its faces along
+// the hydrostatic gradient lifted it by rho0 |g| d0 per metre of width, 15.7 N/m of its 72.9 N/m).
+TEST(ContactWater, DryGirderCarriesNoWaterLoad) {
+  const Scene s = scene("girder_on_pier_2d.yaml",
+                        {"time.end=0.05", "geometry.fluid.0.max=[0.1, 0.05]", "probes=[]"});
+  Simulation<2> sim(MPI_COMM_WORLD, s, kQuiet);
+  double largest = 0.0;
+  while (sim.time() < s.time.end - 1e-9) {
+    sim.step();
+    for (double f : sim.bodies().hydrodynamic_load(1)) largest = std::max(largest, std::abs(f));
+  }
+  const double d0 = s.particles.spacing;
+  const Vec<2> start(s.bodies[1].position[0], s.bodies[1].position[1]);
+  const double moved = (sim.bodies().body(1).state().position - start).norm();
+  if (root())
+    std::printf("dry girder: largest water load %.3g (N/m, N), moved %.3g m\n", largest, moved);
+  EXPECT_EQ(largest, 0.0);
+  EXPECT_LT(moved, 0.01 * d0);
 }
 
 TEST(ContactWater, GirderRestsOnItsPier3D) {

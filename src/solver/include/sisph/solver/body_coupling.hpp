@@ -13,6 +13,7 @@
 /// the two agree (the residual, in accelerations, below the tolerance).
 #include <mpi.h>
 
+#include <cstdint>
 #include <span>
 #include <string>
 #include <vector>
@@ -60,10 +61,12 @@ class BodyCoupling {
   /// Hydrodynamic force and torque (about the trial centre of mass) on every body from the
   /// pressure p of the owned body particles at the trial pose, summed over their exposed lattice
   /// faces (docs/rigid-bodies.md), one reduction over comm for all bodies; stored as the last
-  /// load (hydrodynamic_load()).
+  /// load (hydrodynamic_load()). A body none of whose particles is wet (wet[i]: a PPE unknown,
+  /// with fluid in reach) is in the air: no load.
   void compute_loads(MPI_Comm comm, std::span<const Kind> kind, std::span<const std::int32_t> tag,
                      std::span<const Vec<D>> xb, std::span<const double> p,
-                     const SurfaceMotion<D>& motion, std::size_t n_owned);
+                     std::span<const std::uint8_t> wet, const SurfaceMotion<D>& motion,
+                     std::size_t n_owned);
   /// After compute_loads: updates the free bodies' load guess and trial motion; returns true when
   /// the guess agrees with the hydrodynamic load plus gravity within the tolerance (or there is
   /// no free body), false when another PPE solve is needed.
