@@ -71,7 +71,9 @@ void Recorder<D>::write_summary() {
   j["boundary"] = {{"fluid_in_walls_max", bc.fluid_in_walls_max},
                    {"steps_with_fluid_in_walls", bc.steps_with_fluid_in_walls},
                    {"fluid_outside_domain_max", bc.fluid_outside_domain_max},
-                   {"markers_in_solid_max", bc.markers_in_solid_max}};
+                   {"markers_in_solid_max", bc.markers_in_solid_max},
+                   {"fluid_pockets_max", bc.fluid_pockets_max},
+                   {"steps_with_fluid_pockets", bc.steps_with_fluid_pockets}};
   j["cfl_violations"] = {{"steps", r.cfl_violations}, {"worst_dt_over_limit", r.cfl_worst_ratio}};
   if (r.coupling.size() > 0)
     j["bodies"] = {{"count", r.coupling.size()},

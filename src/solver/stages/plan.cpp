@@ -19,6 +19,7 @@ Stages<D> plan(const Scene& scene) {
   add(true, std::make_unique<FreeSurface<D>>());
   add(gaps, std::make_unique<GapFluid<D>>());
   add(true, std::make_unique<WallPressureRows<D>>());
+  add(true, std::make_unique<FluidPockets<D>>());
   add(true, std::make_unique<NumberRows<D>>());
   add(!scene.pressure.no_tension, std::make_unique<WallFilms<D>>());
   std::vector<std::unique_ptr<IterationPart<D>>> coupling;

@@ -4,6 +4,7 @@
 #include "../surfaces.hpp"
 #include "sisph/boundary/wall_film.hpp"
 #include "sisph/boundary/wall_pressure.hpp"
+#include "sisph/ppe/pockets.hpp"
 #include "sisph/ppe/ppe_assembly.hpp"
 #include "sisph/sph/operators.hpp"
 #include "stages.hpp"
@@ -58,6 +59,33 @@ void WallPressureRows<D>::run(StepState<D>& s) {
   // impermeability of the divergence), their accelerations the wall pressure rows.
   s.next = surface_motion(s, s.t + s.dt, xsp, true);
   update_wall_rows(s);
+}
+
+template <int D>
+void FluidPockets<D>::run(StepState<D>& s) {
+  const auto& P = s.P;
+  const std::size_t n = P.n_owned;
+  std::vector<std::uint8_t> unknown(P.size(), 0);
+  for (std::size_t i = 0; i < n; ++i)
+    unknown[i] = (P.kind[i] == Kind::Fluid ? !s.surface[i] : s.walls.unknown(i)) ? 1 : 0;
+  s.halo.gather(unknown);
+  double support = 0.0;
+  with_kernel<D>(s.kernel, [&](const auto& k) { support = k.support(); });
+  const auto pocket = ppe_pockets<D>(
+      s.nl, std::span<const Kind>(P.kind), std::span<const Vec<D>>(s.xs),
+      std::span<const std::uint8_t>(unknown), support,
+      [&](std::vector<std::uint8_t>& v) { s.halo.gather(v); },
+      [&](bool b) { return all_max(s.comm, b ? 1 : 0) == 1; });
+  long here = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    if (pocket[i]) {
+      s.surface[i] = 1;
+      ++here;
+    }
+  auto& bc = s.boundary_counts;
+  const long all = all_sum(s.comm, here);
+  bc.fluid_pockets_max = std::max(bc.fluid_pockets_max, all);
+  if (all > 0) ++bc.steps_with_fluid_pockets;
 }
 
 template <int D>
@@ -178,6 +206,8 @@ template struct FreeSurface<2>;
 template struct FreeSurface<3>;
 template struct WallPressureRows<2>;
 template struct WallPressureRows<3>;
+template struct FluidPockets<2>;
+template struct FluidPockets<3>;
 template struct NumberRows<2>;
 template struct NumberRows<3>;
 template struct WallFilms<2>;

@@ -58,6 +58,13 @@ struct WallPressureRows final : Stage<D> {
   WallPressureRows() : Stage<D>("Wall rows", &PhaseTimes::wall_rows) {}
   void run(StepState<D>& s) override;
 };
+/// Fluid in pockets of the PPE, unknowns that refer only to each other (ppe/pockets.hpp), goes
+/// on the free surface: their rows would be singular.
+template <int D>
+struct FluidPockets final : Stage<D> {
+  FluidPockets() : Stage<D>("Fluid pockets", &PhaseTimes::ppe_rows) {}
+  void run(StepState<D>& s) override;
+};
 /// The PPE's rows numbered over the ranks (ppe/ppe_rows.hpp), ghosts by halo.
 template <int D>
 struct NumberRows final : Stage<D> {

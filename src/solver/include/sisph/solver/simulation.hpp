@@ -37,6 +37,8 @@ struct BoundaryCounts {
   long last_fluid_in_walls = 0;        ///< at the last step
   long fluid_outside_domain_max = 0;   ///< most outside a non-periodic side at one step
   long markers_in_solid_max = 0;       ///< most virtual markers inside another wall at one step
+  long fluid_pockets_max = 0;          ///< most fluid particles in PPE pockets at one step
+  long steps_with_fluid_pockets = 0;   ///< steps with any
 };
 
 /// Contact (scene `contact:`) over the run: sub-steps of the bodies' motion and the deepest
