@@ -23,6 +23,10 @@ inline constexpr auto kTurbulence = std::to_array<Choice<Turbulence>>({
     {"smagorinsky", Turbulence::Smagorinsky},
 });
 // `default` is stored as an empty ksp_type: the PPE picks cg or bcgs from the matrix's symmetry.
+inline constexpr auto kOutflows = std::to_array<Choice<DomainParams::Outflow>>({
+    {"remove", DomainParams::Outflow::Remove},
+    {"stop", DomainParams::Outflow::Stop},
+});
 inline constexpr auto kKspTypes = std::to_array<Choice<std::string_view>>({
     {"default", ""},
     {"cg", "cg"},

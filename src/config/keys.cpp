@@ -30,6 +30,7 @@ const auto kKeys = std::to_array<KeyEntry>({
     {"domain.max", kVector, kRequired, W(vec(s.domain.hi, s.dimension))},
     {"domain.periodic", kVector, kDescribed, W(bools(s.domain.periodic, s.dimension))},
     {"domain.imbalance_tolerance", kScalar, kValue, W(fmt(s.domain.imbalance_tolerance))},
+    {"domain.outflow", kScalar, kValue, W(std::string(name_of(kOutflows, s.domain.outflow)))},
     {"fluid", kMap},
     {"fluid.density", kScalar, kValue, W(fmt(s.fluid.density))},
     {"fluid.viscosity", kScalar, kValue, W(fmt(s.fluid.viscosity))},

@@ -15,6 +15,7 @@ void read_domain(const Reader& r, const MapView& root, Scene& s) {
   if (const auto p = m.get("periodic")) s.domain.periodic = r.booleans(*p, dim);
   s.domain.imbalance_tolerance =
       m.number("imbalance_tolerance", s.domain.imbalance_tolerance, Range{1.0, kInf, true, true});
+  s.domain.outflow = m.choice("outflow", kOutflows, s.domain.outflow);
 }
 
 void read_fluid(const Reader& r, const MapView& root, Scene& s) {

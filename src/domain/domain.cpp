@@ -145,7 +145,9 @@ struct Domain<D>::Impl {
     if (zz != nullptr) Zoltan_Destroy(&zz);
   }
 
-  void wrap_and_check(Particles<D>& ps) const;
+  std::array<std::int64_t, 2 * D> removed{};  ///< by the last migrate(), all ranks (per side)
+
+  void wrap_and_check(Particles<D>& ps);
   [[nodiscard]] int owner_of(const Vec<D>& x) const;
   void partition(Particles<D>& ps, std::vector<int>& dest);
   void update_subdomains();
@@ -208,6 +210,10 @@ template <int D>
 Domain<D>::~Domain() = default;
 
 template <int D>
+const std::array<std::int64_t, 2 * D>& Domain<D>::last_removed() const {
+  return impl_->removed;
+}
+template <int D>
 int Domain<D>::repartition_count() const {
   return impl_->repartitions;
 }
@@ -225,18 +231,22 @@ MPI_Comm Domain<D>::comm() const {
 }
 
 template <int D>
-void Domain<D>::Impl::wrap_and_check(Particles<D>& ps) const {
+void Domain<D>::Impl::wrap_and_check(Particles<D>& ps) {
   // Wrap only coordinates outside [lo, hi): a coordinate inside is kept bit for bit.
   std::int64_t bad_gid = std::numeric_limits<std::int64_t>::max();
   int bad = 0;
+  const bool remove = params.outflow == DomainParams::Outflow::Remove;
+  std::vector<std::size_t> leaving;  // owned fluid particles to remove, in index order
+  removed.fill(0);
   for (std::size_t i = 0; i < ps.n_owned; ++i) {
     Vec<D>& x = ps.x[i];
-    bool out = false;
+    bool non_finite = false;
+    int side = -1;  // the first side it lies outside of
     for (int k = 0; k < D; ++k) {
       const double lo = box.lo[k];
       const double hi = box.hi[k];
       if (!std::isfinite(x[k])) {
-        out = true;
+        non_finite = true;
       } else if (periodic[static_cast<std::size_t>(k)]) {
         if (x[k] < lo || x[k] >= hi) {
           double y = std::fmod(x[k] - lo, length[k]);
@@ -245,15 +255,31 @@ void Domain<D>::Impl::wrap_and_check(Particles<D>& ps) const {
           // lo + y may round up to hi when y is a hair below the period.
           if (x[k] >= hi) x[k] = lo;
         }
-      } else if (x[k] < lo || x[k] > hi) {
-        out = true;
+      } else if (side < 0 && (x[k] < lo || x[k] > hi)) {
+        side = 2 * k + (x[k] > hi ? 1 : 0);
       }
     }
-    if (out) {
+    if (!non_finite && side >= 0 && remove && ps.kind[i] == Kind::Fluid) {
+      leaving.push_back(i);
+      ++removed[static_cast<std::size_t>(side)];
+    } else if (non_finite || side >= 0) {
       bad = 1;
       bad_gid = std::min(bad_gid, ps.gid[i]);
     }
   }
+  if (!leaving.empty()) {
+    // Keep the others in their order (the caller's particles hold no ghosts here).
+    std::vector<std::uint8_t> keep(ps.n_owned, 1);
+    for (const std::size_t i : leaving) keep[i] = 0;
+    ps.for_each_field([&](auto& a) {
+      std::size_t j = 0;
+      for (std::size_t i = 0; i < ps.n_owned; ++i)
+        if (keep[i] != 0) a[j++] = a[i];
+      a.resize(j);
+    });
+    ps.n_owned -= leaving.size();
+  }
+  MPI_Allreduce(MPI_IN_PLACE, removed.data(), 2 * D, MPI_INT64_T, MPI_SUM, comm);
   // Collective: every rank learns whether some rank has a stray particle, and all throw the same
   // error (the one with the smallest gid), so nobody is left waiting in a later collective.
   if (all_max(comm, bad) == 0) return;
@@ -270,7 +296,9 @@ void Domain<D>::Impl::wrap_and_check(Particles<D>& ps) const {
   std::ostringstream msg;
   msg << "particle gid " << gid << " at " << format_vec<D>(where) << " is outside the domain box ["
       << format_vec<D>(box.lo) << ", " << format_vec<D>(box.hi)
-      << "] along a non-periodic axis (or has a non-finite position)";
+      << "] along a non-periodic axis (or has a non-finite position)"
+      << (remove ? " (domain.outflow: remove drops only fluid particles at finite positions)"
+                 : " (domain.outflow: stop)");
   throw RunError(msg.str());
 }
 

@@ -179,6 +179,14 @@ void write_header(hid_t file, const CheckpointHeader& h, int nfields) {
   write_attr(file, "last_output_step", h.last_output_step);
   write_attr(file, "outputs_written", h.outputs_written);
   write_attr(file, "repartitions", h.repartitions);
+  if (!h.run_counts.empty()) {
+    const hsize_t n = h.run_counts.size();
+    Id space(H5Screate_simple(1, &n, nullptr), H5Sclose, "run_counts");
+    Id attr(
+        H5Acreate2(file, "run_counts", H5T_NATIVE_DOUBLE, space.get(), H5P_DEFAULT, H5P_DEFAULT),
+        H5Aclose, "checkpoint attribute run_counts");
+    check(H5Awrite(attr.get(), H5T_NATIVE_DOUBLE, h.run_counts.data()), "run_counts");
+  }
 }
 
 CheckpointHeader read_header(hid_t file, const std::filesystem::path& path) {
@@ -202,6 +210,16 @@ CheckpointHeader read_header(hid_t file, const std::filesystem::path& path) {
   h.last_output_step = read_attr<std::int64_t>(file, path, "last_output_step");
   h.outputs_written = read_attr<std::int64_t>(file, path, "outputs_written");
   h.repartitions = read_attr<std::int64_t>(file, path, "repartitions");
+  if (H5Aexists(file, "run_counts") > 0) {
+    const std::string where = "attribute run_counts of checkpoint " + path.string();
+    Id attr(H5Aopen(file, "run_counts", H5P_DEFAULT), H5Aclose, where);
+    Id space(H5Aget_space(attr.get()), H5Sclose, where);
+    const hssize_t n = H5Sget_simple_extent_npoints(space.get());
+    if (n < 0 || n > 1024) throw InputError(where + " has an unexpected size");
+    h.run_counts.resize(static_cast<std::size_t>(n));
+    if (n > 0)
+      check(H5Aread(attr.get(), H5T_NATIVE_DOUBLE, h.run_counts.data()), "cannot read " + where);
+  }
   return h;
 }
 

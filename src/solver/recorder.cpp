@@ -223,6 +223,11 @@ void Recorder<D>::save_checkpoint(const std::filesystem::path& file, const std::
   hd.outputs_written = writer_ ? writer_->outputs_written() : 0;
   hd.repartitions = r.domain.repartition_count();
   hd.reason = reason;
+  const auto& bc = r.boundary_counts;
+  hd.run_counts = {static_cast<double>(bc.fluid_removed), static_cast<double>(bc.fluid_removed_max),
+                   static_cast<double>(bc.first_removal_step), bc.first_removal_time,
+                   static_cast<double>(bc.first_removal_side)};
+  for (const long n : bc.fluid_removed_side) hd.run_counts.push_back(static_cast<double>(n));
   sisph::write_checkpoint<D>(r.comm, file, hd, r.P, r.domain.partition_state(),
                              r.ppe_counters.iterations, r.coupling.pack());
   // A restart migrates at its first step and sets its preconditioner up anew (neither the
@@ -269,6 +274,18 @@ void Recorder<D>::restore(const std::filesystem::path& file) {
   last_output_step_ = static_cast<long>(hd.last_output_step);
   r.ppe_counters.iterations = std::move(st.ppe_iterations);
   r.coupling.unpack(st.body_state);
+  // The outflow counts go on (a file written before they were saved starts them at zero).
+  const auto& rc = hd.run_counts;
+  auto& bc = r.boundary_counts;
+  if (rc.size() == 5 + bc.fluid_removed_side.size()) {
+    bc.fluid_removed = static_cast<long>(rc[0]);
+    bc.fluid_removed_max = static_cast<long>(rc[1]);
+    bc.first_removal_step = static_cast<long>(rc[2]);
+    bc.first_removal_time = rc[3];
+    bc.first_removal_side = static_cast<int>(rc[4]);
+    for (std::size_t k = 0; k < bc.fluid_removed_side.size(); ++k)
+      bc.fluid_removed_side[k] = static_cast<long>(rc[5 + k]);
+  }
   restarted_from_ = file;
   if (r.options.out_dir.empty()) return;
   // The run's own folder holds its earlier outputs: continue them; another folder starts anew.

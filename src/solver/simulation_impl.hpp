@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numeric>
 #include <sstream>
 
@@ -143,6 +144,7 @@ struct Simulation<D>::Impl {
       recorder.restore(checkpoint);
     }
     domain.migrate(P);
+    count_outflow();
     run_state.initial_counts = count_particles<D>(comm, P);
     surface.assign(P.n_owned, 0);
   }
@@ -165,6 +167,43 @@ struct Simulation<D>::Impl {
     return w;
   }
 
+  /// Adds what the last migration removed (domain.outflow: remove) to the run's counts; the
+  /// step is the one starting (the particles left in the step before).
+  void count_outflow() {
+    const auto& removed = domain.last_removed();
+    long n = 0;
+    int first_side = -1;
+    for (std::size_t k = 0; k < removed.size(); ++k) {
+      n += static_cast<long>(removed[k]);
+      boundary_counts.fluid_removed_side[k] += static_cast<long>(removed[k]);
+      if (removed[k] > 0 && first_side < 0) first_side = static_cast<int>(k);
+    }
+    if (n == 0) return;
+    auto& bc = boundary_counts;
+    bc.fluid_removed += n;
+    bc.fluid_removed_max = std::max(bc.fluid_removed_max, n);
+    if (bc.first_removal_step < 0) {
+      bc.first_removal_step = run_state.nstep + 1;
+      bc.first_removal_time = run_state.t;
+      bc.first_removal_side = first_side;
+    }
+  }
+
+  /// Whether an owned fluid particle lies outside a non-periodic side (domain.outflow: remove
+  /// then migrates at once, whatever the deferral, to remove it).
+  [[nodiscard]] bool fluid_outside() const {
+    if (scene.domain.outflow != DomainParams::Outflow::Remove) return false;
+    for (std::size_t i = 0; i < P.n_owned; ++i) {
+      if (P.kind[i] != Kind::Fluid) continue;
+      for (int a = 0; a < D; ++a)
+        if (!scene.domain.periodic[static_cast<std::size_t>(a)] &&
+            (P.x[i][a] < scene.domain.lo[static_cast<std::size_t>(a)] ||
+             P.x[i][a] > scene.domain.hi[static_cast<std::size_t>(a)]))
+          return true;
+    }
+    return false;
+  }
+
   /// How far a particle may move before a deferred migration is due: the halo is that much
   /// wider, so that a particle still owned by the rank it left keeps all its neighbours. In a
   /// closed domain the migration still waits, but its rows are numbered as without.
@@ -180,6 +219,7 @@ struct Simulation<D>::Impl {
     double moved = 0.0;
     for (std::size_t i = 0; i < P.n_owned; ++i)
       moved = std::max(moved, (P.x[i] - x_migrated[i]).norm());
+    if (fluid_outside()) moved = std::numeric_limits<double>::infinity();
     return all_max(comm, moved) > migration_skin();
   }
 
@@ -194,6 +234,7 @@ struct Simulation<D>::Impl {
       detail::PhaseTimer timer(times.halo, detail::step_events().halo);
       if (migration_due()) {
         domain.migrate(P);
+        count_outflow();
         std::vector<std::uint64_t> key(P.n_owned);
         for (std::size_t i = 0; i < P.n_owned; ++i)
           key[i] = morton_key<D>(P.x[i], origin, c.support);

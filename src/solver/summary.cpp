@@ -9,6 +9,14 @@
 #endif
 
 namespace sisph {
+namespace {
+
+/// A side of the domain box as summary.json names it: x-, x+, y-, ... (2 k + 1 the upper of k).
+std::string side_name(int k) {
+  return std::string(1, static_cast<char>('x' + k / 2)) + (k % 2 != 0 ? "+" : "-");
+}
+
+}  // namespace
 
 template <int D>
 void Recorder<D>::write_summary() {
@@ -72,6 +80,18 @@ void Recorder<D>::write_summary() {
                    {"steps_with_fluid_in_walls", bc.steps_with_fluid_in_walls},
                    {"fluid_outside_domain_max", bc.fluid_outside_domain_max},
                    {"markers_in_solid_max", bc.markers_in_solid_max}};
+  nlohmann::json by_side;
+  for (int k = 0; k < 2 * D; ++k)
+    by_side[side_name(k)] = bc.fluid_removed_side[static_cast<std::size_t>(k)];
+  j["outflow"] = {
+      {"mode", r.scene.domain.outflow == DomainParams::Outflow::Remove ? "remove" : "stop"},
+      {"removed", bc.fluid_removed},
+      {"removed_max_per_step", bc.fluid_removed_max},
+      {"removed_by_side", by_side}};
+  if (bc.first_removal_step >= 0)
+    j["outflow"]["first_removal"] = {{"step", bc.first_removal_step},
+                                     {"time", bc.first_removal_time},
+                                     {"side", side_name(bc.first_removal_side)}};
   j["cfl_violations"] = {{"steps", r.cfl_violations}, {"worst_dt_over_limit", r.cfl_worst_ratio}};
   if (r.coupling.size() > 0)
     j["bodies"] = {{"count", r.coupling.size()},

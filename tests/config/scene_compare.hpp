@@ -21,6 +21,7 @@ inline void expect_same(const Scene& a, const Scene& b) {
   EXPECT_EQ(a.domain.hi, b.domain.hi);
   EXPECT_EQ(a.domain.periodic, b.domain.periodic);
   EXPECT_EQ(a.domain.imbalance_tolerance, b.domain.imbalance_tolerance);
+  EXPECT_EQ(a.domain.outflow, b.domain.outflow);
   EXPECT_EQ(a.fluid.density, b.fluid.density);
   EXPECT_EQ(a.fluid.viscosity, b.fluid.viscosity);
   EXPECT_EQ(a.fluid.gravity, b.fluid.gravity);

@@ -594,7 +594,8 @@ TYPED_TEST(DomainTest, EmptyAndTinySets) {
 
 TYPED_TEST(DomainTest, ParticleOutsideNonPeriodicSideThrowsOnAllRanks) {
   constexpr int D = TypeParam::value;
-  const DomainParams params = make_params({true, false, false});
+  DomainParams params = make_params({true, false, false});
+  params.outflow = DomainParams::Outflow::Stop;
   for (int variant = 0; variant < 2; ++variant) {
     Domain<D> domain(MPI_COMM_WORLD, params);
     const Box<D>& box = domain.box();
@@ -617,6 +618,47 @@ TYPED_TEST(DomainTest, ParticleOutsideNonPeriodicSideThrowsOnAllRanks) {
       EXPECT_NE(std::string(e.what()).find(std::to_string(stray)), std::string::npos) << e.what();
     }
   }
+}
+
+// domain.outflow: remove: fluid outside a non-periodic side is dropped and counted by side on
+// every rank; the rest migrate as before; a wall particle outside still stops the run.
+TYPED_TEST(DomainTest, FluidOutsideNonPeriodicSideIsRemovedAndCounted) {
+  constexpr int D = TypeParam::value;
+  const DomainParams params = make_params({true, false, false});
+  ASSERT_EQ(params.outflow, DomainParams::Outflow::Remove);
+  const int rank = comm_rank(MPI_COMM_WORLD);
+  const int size = comm_size(MPI_COMM_WORLD);
+  Domain<D> domain(MPI_COMM_WORLD, params);
+  const Box<D>& box = domain.box();
+  const std::int64_t n = 300;
+  Particles<D> ps = make_particles<D>(MPI_COMM_WORLD, n,
+                                      [&](std::int64_t g) { return random_in_box<D>(g, box, 9); });
+  domain.migrate(ps);
+  // Every rank throws one fluid particle above y's upper side and one below its lower side
+  // (one also far along the periodic x), after the partition.
+  for (int j = 0; j < 2; ++j) {
+    const std::int64_t g = 3 * (1000 + 2 * rank + j);  // fluid: gid % 3 == 0
+    Vec<D> x = 0.5 * (box.lo + box.hi);
+    x[1] = j == 0 ? box.hi[1] + 0.01 : box.lo[1] - 0.5;
+    if (j == 1) x[0] += 2.5 * box.extent()[0];
+    ps.push_back(x, velocity_of<D>(g), pressure_of(g), g, Kind::Fluid, tag_of(g));
+  }
+  ps.n_owned = ps.size();
+  domain.migrate(ps);
+  const auto& removed = domain.last_removed();
+  EXPECT_EQ(removed[2], size);
+  EXPECT_EQ(removed[3], size);
+  EXPECT_EQ(all_sum(MPI_COMM_WORLD, static_cast<std::int64_t>(ps.n_owned)), n);
+  for (std::size_t i = 0; i < ps.n_owned; ++i) EXPECT_LT(ps.gid[i], n);
+  domain.migrate(ps);
+  EXPECT_EQ(domain.last_removed()[3], 0);
+  if (rank == size - 1) {
+    Vec<D> x = 0.5 * (box.lo + box.hi);
+    x[1] = box.hi[1] + 0.01;
+    ps.push_back(x, Vec<D>::Zero(), 0.0, 5000, Kind::Wall, 0);
+    ps.n_owned = ps.size();
+  }
+  EXPECT_THROW(domain.migrate(ps), RunError);
 }
 
 }  // namespace

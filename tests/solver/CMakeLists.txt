@@ -73,6 +73,12 @@ radius: 0.001}, density: 2000, position: [0.2, 0.2]}")
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/app_ends_at_end_time.sh $<TARGET_FILE:sisph>
                    ${hydrostatic} ${CMAKE_BINARY_DIR}/app_ends_at_end_time)
   set_tests_properties(app_ends_at_end_time PROPERTIES LABELS unit)
+  # domain.outflow: fluid leaving the domain is removed and counted, or stops the run.
+  add_test(NAME app_outflow
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/app_outflow.sh $<TARGET_FILE:sisph>
+                   "${MPIEXEC_EXECUTABLE} --oversubscribe"
+                   ${CMAKE_CURRENT_SOURCE_DIR}/scenes/outflow_2d.yaml ${CMAKE_BINARY_DIR}/app_outflow)
+  set_tests_properties(app_outflow PROPERTIES LABELS mpi PROCESSORS 2)
   add_test(NAME app_bad_scene_exit_2
            COMMAND sh -c "$<TARGET_FILE:sisph> check ${CMAKE_SOURCE_DIR}/inputs/dambreak_2d.yaml --set particles.spcing=1; test $? -eq 2")
   set_tests_properties(app_bad_scene_exit_2 PROPERTIES LABELS unit)

@@ -80,7 +80,8 @@ void expect_failed_state(const test::SharedTempDir& dir, const std::string& mess
 
 TEST(Guards, ParticleLeavingTheDomainStopsTheRun) {
   test::SharedTempDir dir(MPI_COMM_WORLD);
-  const std::string msg = run_until_stop(dir, {"time.dt=0.001"});
+  // domain.outflow: stop (the default removes fluid that leaves: app_outflow).
+  const std::string msg = run_until_stop(dir, {"time.dt=0.001", "domain.outflow=stop"});
   // The block's leading column starts at x = 0.575 m and crosses x = 1 m after 0.425 / 20 s.
   EXPECT_NE(msg.find("is outside the domain box"), std::string::npos) << msg;
   EXPECT_NE(msg.find("particle gid"), std::string::npos) << msg;

@@ -177,6 +177,8 @@ TEST(Extremes, HydrostaticAlphaAboveTwoThirdsIsRefused) {
   for (int i = 0; i < 2; ++i) {
     Scene s = hydrostatic("0.01", dts[i]);
     s.pressure.alpha = 0.8;  // past the loader's limit
+    // The stop: the first particle that leaves (by default it would be removed and the run go on).
+    s.domain.outflow = DomainParams::Outflow::Stop;
     const Maxima m = run_and_track(s);
     std::printf("alpha 0.8 past the loader, dt %s: stopped after %lld steps: %s\n", dts[i].c_str(),
                 static_cast<long long>(m.steps), m.stop.c_str());

@@ -1,4 +1,4 @@
-# expect: domain.wibble: unknown key (expected one of: min, max, periodic, imbalance_tolerance)
+# expect: domain.wibble: unknown key (expected one of: min, max, periodic, imbalance_tolerance, outflow)
 dimension: 2
 domain:
   min: [0, 0]

@@ -26,8 +26,15 @@ class Domain {
 
   /// Drops ghosts, wraps periodic coordinates into the box, and moves every owned particle to the
   /// rank that owns its position (re-partitioning first when the load has drifted or on the first
-  /// call). Throws RunError naming the particle when one lies outside a non-periodic side.
+  /// call). A fluid particle outside a non-periodic side is removed (DomainParams::Outflow::Remove,
+  /// counted in last_removed()); otherwise, and for a wall or body particle or a non-finite
+  /// position, throws RunError naming the particle on every rank.
   void migrate(Particles<D>& particles);
+
+  /// The fluid particles the last migrate() removed, summed over the ranks (the same on every
+  /// rank): entry 2 k counts those below the lower side of axis k, 2 k + 1 those above the upper
+  /// (a particle outside along several axes counts at the first).
+  [[nodiscard]] const std::array<std::int64_t, 2 * D>& last_removed() const;
 
   /// Appends ghosts: a copy of every particle (owned by any rank) within `width` of this rank's
   /// sub-domain, and periodic images within `width` of the box; returns the plan that refreshes any

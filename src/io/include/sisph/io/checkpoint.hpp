@@ -31,6 +31,9 @@ struct CheckpointHeader {
   std::int64_t outputs_written = 0;    ///< particle files written so far
   std::int64_t repartitions = 0;       ///< Zoltan re-partitions so far
   std::string reason;                  ///< why it was written: interval, signal, failure, ...
+  /// Counts the solver carries on over a restart (the fluid removed at the domain's sides): an
+  /// attribute written when not empty; a file without it reads as empty.
+  std::vector<double> run_counts;
 };
 
 /// What read_checkpoint returns on each rank.

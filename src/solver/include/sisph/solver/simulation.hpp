@@ -3,6 +3,7 @@
 /// particle output and the run summary.
 #include <mpi.h>
 
+#include <array>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -37,6 +38,13 @@ struct BoundaryCounts {
   long last_fluid_in_walls = 0;        ///< at the last step
   long fluid_outside_domain_max = 0;   ///< most outside a non-periodic side at one step
   long markers_in_solid_max = 0;       ///< most virtual markers inside another wall at one step
+  /// Fluid removed outside a non-periodic side (domain.outflow: remove), at the migrations.
+  long fluid_removed = 0;
+  long fluid_removed_max = 0;                ///< most removed at one step
+  std::array<long, 6> fluid_removed_side{};  ///< by side: 2 k below axis k, 2 k + 1 above
+  long first_removal_step = -1;              ///< the step that removed the first, -1: none
+  double first_removal_time = 0.0;           ///< the time at its start [s]
+  int first_removal_side = -1;               ///< the side of the first (its smallest index)
 };
 
 /// Contact (scene `contact:`) over the run: sub-steps of the bodies' motion and the deepest
