@@ -3,7 +3,8 @@
 //   sisph check SCENE.yaml [--set KEY=VALUE]...
 //   sisph info CHECKPOINT.h5
 //   sisph --help | --version | COMMAND --help   (stdout, exit status 0)
-// Exit status: 0 success, 2 bad input (scene or command line), 3 run-time failure.
+// Exit status: 0 success, 2 bad input (scene or command line), 3 run-time failure, 4 stopped by
+// SIGTERM, SIGINT or SIGHUP (checkpoint and summary written).
 #include <mpi.h>
 
 #include <cstdio>
@@ -42,7 +43,8 @@ constexpr const char* kHelp =
     "  -h, --help   print this help (COMMAND --help: that command's)\n"
     "  --version    print the version and the git commit sisph was built from\n"
     "\n"
-    "Exit status: 0 success, 2 bad input (scene or command line), 3 run-time failure.\n";
+    "Exit status: 0 success, 2 bad input (scene or command line), 3 run-time failure,\n"
+    "4 stopped by SIGTERM, SIGINT or SIGHUP (checkpoint and summary written).\n";
 
 constexpr const char* kSetHelp =
     "  --set KEY=VALUE        override a scene key (dotted path, list elements by index:\n"
@@ -63,7 +65,9 @@ constexpr const char* kRunHelpTail =
     "\n"
     "PETSc options (one dash) go to the pressure solver under the prefix ppe_ (-ppe_ksp_type cg,\n"
     "-ppe_ksp_rtol 1e-10, -ppe_ksp_monitor); -log_view profiles the step's phases.\n"
-    "Exit status: 0 success, 2 bad input, 3 run-time failure.\n";
+    "SIGUSR1 writes a checkpoint at the end of the step; SIGTERM, SIGINT and SIGHUP stop the run\n"
+    "there, after writing a checkpoint and summary.json.\n"
+    "Exit status: 0 success, 2 bad input, 3 run-time failure, 4 stopped by a signal.\n";
 
 constexpr const char* kCheckHelp =
     "usage: sisph check SCENE.yaml [--set KEY=VALUE]...\n"
@@ -174,6 +178,10 @@ void check_scene(MPI_Comm comm, const sisph::Scene& scene) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // A run's signal handlers from the start (MPI_Init and PETSc's start-up take a good part of a
+  // second, in which SIGUSR1 used to kill the run), again after PETSc's below.
+  const bool run = argc >= 2 && std::string(argv[1]) == "run";
+  if (run) sisph::install_signal_handlers();
   MPI_Init(&argc, &argv);
   const int rank = sisph::comm_rank(MPI_COMM_WORLD);
   int status = 0;
@@ -189,6 +197,9 @@ int main(int argc, char** argv) {
     int pargc = static_cast<int>(args.petsc_argv.size()) - 1;
     char** pargv = args.petsc_argv.data();
     sisph::PetscSession petsc(&pargc, &pargv);
+    // Again, over PETSc's (which printed a traceback for SIGHUP): a run checkpoints on SIGUSR1
+    // and stops cleanly on SIGTERM, SIGINT and SIGHUP.
+    if (run) sisph::install_signal_handlers();
     if (args.command == "info") {
       // A checkpoint's header (a failed_state.h5 too): what it holds and why it was written.
       const sisph::CheckpointHeader h = sisph::read_checkpoint_header(args.scene);
@@ -222,9 +233,10 @@ int main(int argc, char** argv) {
       sisph::RunOptions opts;
       opts.out_dir = out;
       opts.command_line = joined(argc, argv);
-      sisph::install_checkpoint_signal_handler();
-      sisph::run_scene(MPI_COMM_WORLD, scene, opts, args.restart);
+      const int stopped_by = sisph::run_scene(MPI_COMM_WORLD, scene, opts, args.restart);
       if (rank == 0) std::printf("outputs in %s\n", out.string().c_str());
+      // Stopped by a signal, with its checkpoint and summary written (docs/reliability.md).
+      if (stopped_by != 0) status = 4;
     }
   } catch (const sisph::InputError& e) {
     if (rank == 0) std::fprintf(stderr, "sisph: error: %s\n", e.what());

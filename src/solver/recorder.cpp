@@ -1,5 +1,6 @@
 #include "recorder.hpp"
 
+#include <array>
 #include <cstdio>
 
 #include "sisph/io/checkpoint.hpp"
@@ -186,7 +187,9 @@ void Recorder<D>::after_step() {
 
 template <int D>
 void Recorder<D>::finish() {
-  if (last_output_step_ != run_.nstep) write_particles();
+  // A run stopped by a signal writes no particle file after its checkpoint: a restart from it
+  // then continues the outputs as they were when it was written.
+  if (stop_signal_ == 0 && last_output_step_ != run_.nstep) write_particles();
   progress_line();  // unless the last step printed its line
   write_summary();
 }
@@ -194,14 +197,26 @@ void Recorder<D>::finish() {
 template <int D>
 void Recorder<D>::checkpoint_if_due(double eps) {
   const auto& r = run_;
-  const int asked = all_max(r.comm, detail::take_checkpoint_request() ? 1 : 0);
+  // One reduction a step: a checkpoint asked for (SIGUSR1) and a stop signal, on any rank.
+  std::array<int, 2> flags{detail::take_checkpoint_request() ? 1 : 0,
+                           detail::pending_stop_signal()};
+  MPI_Allreduce(MPI_IN_PLACE, flags.data(), 2, MPI_INT, MPI_MAX, r.comm);
+  const int asked = flags[0];
+  stop_signal_ = flags[1];
   const double every = r.scene.output.checkpoint_interval;
   const bool due = every > 0.0 && r.t >= next_checkpoint_ - eps;
   if (due)
     while (next_checkpoint_ <= r.t + eps) next_checkpoint_ += every;
-  if ((asked == 0 && !due) || r.options.out_dir.empty()) return;
   const auto file = r.options.out_dir / "checkpoint.h5";
-  save_checkpoint(file, asked != 0 ? "signal" : "interval");
+  if (stop_signal_ != 0 && r.rank == 0)
+    std::fprintf(stderr, "sisph: stopped by %s after step %ld (t = %.6g s)%s%s\n",
+                 signal_name(stop_signal_), r.nstep, r.t,
+                 r.options.out_dir.empty() ? "" : ": continue with --restart ",
+                 r.options.out_dir.empty() ? "" : file.c_str());
+  if ((asked == 0 && stop_signal_ == 0 && !due) || r.options.out_dir.empty()) return;
+  save_checkpoint(file, stop_signal_ != 0 ? std::string("signal ") + signal_name(stop_signal_)
+                        : asked != 0      ? std::string("signal")
+                                          : std::string("interval"));
   if (r.rank == 0 && r.options.progress)
     std::printf("checkpoint at step %ld, t = %.6g s: %s\n", r.nstep, r.t, file.c_str());
 }

@@ -42,6 +42,10 @@ class Recorder {
   /// must start anew, as a restart's do (Simulation::Impl sets it).
   std::function<void()> on_checkpoint;
 
+  /// The stop signal the ranks agreed on after the last step (SIGTERM, SIGINT, SIGHUP), 0 if
+  /// none: the run ends there, its checkpoint written.
+  [[nodiscard]] int stop_signal() const { return stop_signal_; }
+
  private:
   void record();
   void write_particles();
@@ -57,6 +61,7 @@ class Recorder {
   long last_output_step_ = -1, last_progress_step_ = -1;
   ProgressClock progress_;
   std::filesystem::path restarted_from_;
+  int stop_signal_ = 0;
 };
 
 }  // namespace sisph

@@ -55,6 +55,8 @@ struct StopError : RunError {
 
 /// True once after a checkpoint was asked for (SIGUSR1 or request_checkpoint); clears the request.
 bool take_checkpoint_request();
+/// The stop signal (SIGTERM, SIGINT, SIGHUP) this process received, 0 if none (it stays set).
+int pending_stop_signal();
 
 template <class T>
 void permute(std::vector<T>& a, const std::vector<std::size_t>& perm) {

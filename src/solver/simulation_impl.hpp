@@ -345,6 +345,7 @@ struct Simulation<D>::Impl {
       while (run_state.t < scene.time.end - 1e-9 * scene.time.end) {
         step(true);
         recorder.after_step();
+        if (recorder.stop_signal() != 0) break;
       }
     } catch (const detail::StopError& e) {
       recorder.write_failed_state(e.what());
@@ -370,6 +371,10 @@ void Simulation<D>::step() {
 template <int D>
 void Simulation<D>::run() {
   impl_->run();
+}
+template <int D>
+int Simulation<D>::stopped_by_signal() const {
+  return impl_->recorder.stop_signal();
 }
 template <int D>
 double Simulation<D>::time() const {

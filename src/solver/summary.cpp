@@ -109,6 +109,7 @@ void Recorder<D>::write_summary() {
         {"gap_fluid_steps", cc.gap_fluid_steps}};
   }
   if (!restarted_from_.empty()) j["restarted_from"] = restarted_from_.string();
+  if (stop_signal_ != 0) j["stopped_by_signal"] = signal_name(stop_signal_);
   j["provenance"] = {{"version", version()},
                      {"git_commit", git_commit()},
                      {"command_line", r.options.command_line},

@@ -30,6 +30,14 @@ if(TARGET sisph)
                      ${CMAKE_BINARY_DIR}/app_checkpoint_${mode})
     set_tests_properties(app_checkpoint_${mode} PROPERTIES LABELS mpi PROCESSORS 2 TIMEOUT 300)
   endforeach()
+  # SIGUSR1 early, SIGTERM, SIGHUP, and SIGINT to one rank of two (docs/reliability.md, "Signals").
+  foreach(mode usr1_early term hup int2)
+    add_test(NAME app_signal_${mode}
+             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/app_signal.sh ${mode} $<TARGET_FILE:sisph>
+                     "${MPIEXEC_EXECUTABLE} --oversubscribe" ${CMAKE_SOURCE_DIR}/inputs/dambreak_2d.yaml
+                     ${CMAKE_BINARY_DIR}/app_signal_${mode})
+    set_tests_properties(app_signal_${mode} PROPERTIES LABELS mpi PROCESSORS 2 TIMEOUT 120)
+  endforeach()
   # An output folder that cannot be created: exit 2, the message and nothing else.
   add_test(NAME app_unwritable_output_exit_2
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/app_unwritable_output.sh $<TARGET_FILE:sisph>

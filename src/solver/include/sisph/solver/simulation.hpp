@@ -73,8 +73,11 @@ class Simulation {
 
   /// Advances one time step. Collective.
   void step();
-  /// Steps until the scene's end time, writing outputs; writes summary.json at the end.
+  /// Steps until the scene's end time, writing outputs; writes summary.json at the end. A stop
+  /// signal (install_signal_handlers) ends it after the step it arrived in, with a checkpoint.
   void run();
+  /// The signal that stopped run() early (the same on every rank), 0 if none.
+  [[nodiscard]] int stopped_by_signal() const;
 
   [[nodiscard]] double time() const;
   [[nodiscard]] long steps() const;
@@ -113,9 +116,14 @@ class Simulation {
   std::unique_ptr<Impl> impl_;
 };
 
-/// Installs a SIGUSR1 handler that asks every running Simulation to write a checkpoint at the end
-/// of its current step (the ranks agree by a reduction, so they write together).
-void install_checkpoint_signal_handler();
+/// Installs the signal handlers of a run (docs/reliability.md, "Signals"): SIGUSR1 asks every
+/// running Simulation to write a checkpoint at the end of its current step; SIGTERM, SIGINT and
+/// SIGHUP to stop there, after writing a checkpoint and summary.json (a second one ends the
+/// process at once). The ranks agree by a reduction once a step, so they act at the same step.
+/// Call after PetscInitialize (PETSc installs handlers of its own for some of these).
+void install_signal_handlers();
+/// "SIGTERM", "SIGINT", "SIGHUP", "SIGUSR1" (else "a signal").
+const char* signal_name(int sig);
 /// What the handler does: asks for a checkpoint at the end of the current step (this process).
 void request_checkpoint();
 
@@ -125,8 +133,9 @@ const char* version();
 const char* git_commit();
 
 /// Runs a scene to its end time with outputs in options.out_dir (dimension from the scene).
-/// With a `checkpoint`, continues that run instead.
-void run_scene(MPI_Comm comm, const Scene& scene, const RunOptions& options,
-               const std::filesystem::path& checkpoint = {});
+/// With a `checkpoint`, continues that run instead. Returns the stop signal that ended the run
+/// early (Simulation::stopped_by_signal), 0 when it reached its end.
+int run_scene(MPI_Comm comm, const Scene& scene, const RunOptions& options,
+              const std::filesystem::path& checkpoint = {});
 
 }  // namespace sisph
