@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "sisph/config/restart_rules.hpp"
 #include "sisph/config/scene_loader.hpp"
 #include "sisph/core/error.hpp"
 #include "sisph/core/mpi.hpp"
@@ -175,6 +176,29 @@ void check_scene(MPI_Comm comm, const sisph::Scene& scene) {
                 static_cast<long long>(c.total()));
 }
 
+/// A restart's scene against the one its checkpoint was written with (the restart rules,
+/// docs/reliability.md); every rank reads the header and decides alike. Throws InputError.
+void check_restart(const sisph::Scene& scene, const std::string& file, int rank) {
+  const sisph::CheckpointHeader h = sisph::read_checkpoint_header(file);
+  if (h.dimension != scene.dimension)
+    throw sisph::InputError("--restart " + file +
+                            ": dimension: a restart may not change it (the "
+                            "checkpoint's run has " +
+                            std::to_string(h.dimension) + ", the scene now " +
+                            std::to_string(scene.dimension) + ")");
+  if (h.scene_yaml.empty()) {
+    if (rank == 0)
+      std::fprintf(stderr,
+                   "sisph: warning: checkpoint %s does not hold its scene (an older sisph wrote "
+                   "it): the restart cannot check that the scene is unchanged\n",
+                   file.c_str());
+    return;
+  }
+  const sisph::Scene written = sisph::parse_scene(h.scene_yaml, file + " (its scene)");
+  const std::string change = sisph::restart_change(written, scene);
+  if (!change.empty()) throw sisph::InputError("--restart " + file + ": " + change);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -218,14 +242,17 @@ int main(int argc, char** argv) {
         check_scene<3>(MPI_COMM_WORLD, scene);
     } else {
       const sisph::Scene scene = sisph::load_scene(args.scene, args.overrides);
+      if (!args.restart.empty()) check_restart(scene, args.restart, rank);
       const std::filesystem::path out = args.out;
       int ok = 1;
       if (rank == 0) {
+        // Whether the folder takes a file, leaving none: scene.resolved.yaml is written when the
+        // run starts (Recorder::start), after the checks of a restart.
         std::error_code ec;
         std::filesystem::create_directories(out, ec);
-        std::ofstream resolved(out / "scene.resolved.yaml");
-        resolved << sisph::scene_to_yaml(scene);
-        ok = resolved.good() ? 1 : 0;
+        const auto probe = out / ".sisph-write-check";
+        ok = std::ofstream(probe).good() ? 1 : 0;
+        std::filesystem::remove(probe, ec);
       }
       MPI_Bcast(&ok, 1, MPI_INT, 0, MPI_COMM_WORLD);
       if (!ok)
@@ -233,6 +260,7 @@ int main(int argc, char** argv) {
       sisph::RunOptions opts;
       opts.out_dir = out;
       opts.command_line = joined(argc, argv);
+      opts.resolved_scene = sisph::scene_to_yaml(scene);
       const int stopped_by = sisph::run_scene(MPI_COMM_WORLD, scene, opts, args.restart);
       if (rank == 0) std::printf("outputs in %s\n", out.string().c_str());
       // Stopped by a signal, with its checkpoint and summary written (docs/reliability.md).

@@ -179,6 +179,7 @@ void write_header(hid_t file, const CheckpointHeader& h, int nfields) {
   write_attr(file, "last_output_step", h.last_output_step);
   write_attr(file, "outputs_written", h.outputs_written);
   write_attr(file, "repartitions", h.repartitions);
+  if (!h.scene_yaml.empty()) write_attr(file, "scene_yaml", h.scene_yaml);
   if (!h.run_counts.empty()) {
     const hsize_t n = h.run_counts.size();
     Id space(H5Screate_simple(1, &n, nullptr), H5Sclose, "run_counts");
@@ -210,6 +211,7 @@ CheckpointHeader read_header(hid_t file, const std::filesystem::path& path) {
   h.last_output_step = read_attr<std::int64_t>(file, path, "last_output_step");
   h.outputs_written = read_attr<std::int64_t>(file, path, "outputs_written");
   h.repartitions = read_attr<std::int64_t>(file, path, "repartitions");
+  if (H5Aexists(file, "scene_yaml") > 0) h.scene_yaml = read_string_attr(file, path, "scene_yaml");
   if (H5Aexists(file, "run_counts") > 0) {
     const std::string where = "attribute run_counts of checkpoint " + path.string();
     Id attr(H5Aopen(file, "run_counts", H5P_DEFAULT), H5Aclose, where);

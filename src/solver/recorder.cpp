@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cstdio>
+#include <fstream>
 
 #include "sisph/io/checkpoint.hpp"
 
@@ -162,6 +163,10 @@ void Recorder<D>::progress_line() {
 
 template <int D>
 void Recorder<D>::start() {
+  // Only now, the particles made or the checkpoint accepted: a refused restart leaves the
+  // folder of the run it would continue as it was.
+  if (run_.rank == 0 && !run_.options.out_dir.empty() && !run_.options.resolved_scene.empty())
+    std::ofstream(run_.options.out_dir / "scene.resolved.yaml") << run_.options.resolved_scene;
   progress_ = ProgressClock(run_.scene.output.progress_interval);
   progress_.start(MPI_Wtime(), run_.t);
   banner();
@@ -238,6 +243,7 @@ void Recorder<D>::save_checkpoint(const std::filesystem::path& file, const std::
   hd.outputs_written = writer_ ? writer_->outputs_written() : 0;
   hd.repartitions = r.domain.repartition_count();
   hd.reason = reason;
+  hd.scene_yaml = r.options.resolved_scene;
   const auto& bc = r.boundary_counts;
   hd.run_counts = {static_cast<double>(bc.fluid_removed), static_cast<double>(bc.fluid_removed_max),
                    static_cast<double>(bc.first_removal_step), bc.first_removal_time,

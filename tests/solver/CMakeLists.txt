@@ -38,6 +38,12 @@ if(TARGET sisph)
                      ${CMAKE_BINARY_DIR}/app_signal_${mode})
     set_tests_properties(app_signal_${mode} PROPERTIES LABELS mpi PROCESSORS 2 TIMEOUT 120)
   endforeach()
+  # What a restart may change; a refused restart changes nothing (docs/reliability.md).
+  add_test(NAME app_restart_rules
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/app_restart_rules.sh $<TARGET_FILE:sisph>
+                   "${MPIEXEC_EXECUTABLE} --oversubscribe" ${CMAKE_SOURCE_DIR}/inputs/dambreak_2d.yaml
+                   ${CMAKE_BINARY_DIR}/app_restart_rules)
+  set_tests_properties(app_restart_rules PROPERTIES LABELS mpi PROCESSORS 2)
   # An output folder that cannot be created: exit 2, the message and nothing else.
   add_test(NAME app_unwritable_output_exit_2
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/app_unwritable_output.sh $<TARGET_FILE:sisph>

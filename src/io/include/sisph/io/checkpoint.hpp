@@ -34,6 +34,9 @@ struct CheckpointHeader {
   /// Counts the solver carries on over a restart (the fluid removed at the domain's sides): an
   /// attribute written when not empty; a file without it reads as empty.
   std::vector<double> run_counts;
+  /// The resolved scene of the run (scene_to_yaml), against which a restart is checked
+  /// (config/restart_rules.hpp): an attribute written when not empty; empty in older files.
+  std::string scene_yaml;
 };
 
 /// What read_checkpoint returns on each rank.

@@ -21,6 +21,9 @@ struct RunOptions {
   std::filesystem::path out_dir;  ///< where outputs go; empty = write no files
   std::string command_line;       ///< for provenance
   bool progress = true;           ///< print progress lines (rank 0)
+  /// The resolved scene as YAML (scene_to_yaml): written to scene.resolved.yaml when the run
+  /// starts (after a restart's checks) and into every checkpoint; empty = neither.
+  std::string resolved_scene{};
 };
 
 /// Wall seconds spent in each phase of the step (this rank): the stages of the step
