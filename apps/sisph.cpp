@@ -5,9 +5,13 @@
 //   sisph --help | --version | COMMAND --help   (stdout, exit status 0)
 // Exit status: 0 success, 2 bad input (scene or command line), 3 run-time failure, 4 stopped by
 // SIGTERM, SIGINT or SIGHUP (checkpoint and summary written).
+#include <fcntl.h>
 #include <mpi.h>
+#include <unistd.h>
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -199,6 +203,59 @@ void check_restart(const sisph::Scene& scene, const std::string& file, int rank)
   if (!change.empty()) throw sisph::InputError("--restart " + file + ": " + change);
 }
 
+/// How taking the output folder's lock went (lock_output).
+struct OutLock {
+  int state = 0;       ///< 0 taken, 1 held by another run, 2 the folder takes no file
+  std::string holder;  ///< with 1: who holds it ("pid P on HOST"), as that run wrote it
+};
+
+/// Locks the output folder for this process's life (rank 0): an fcntl write lock on
+/// DIR/.sisph.lock (POSIX locks work on NFS too), released by the kernel when the process ends
+/// however it ends. The holder writes its pid and host into the file for the run it refuses. The
+/// file is left in place (removing it would let two runs hold locks on two files).
+OutLock lock_output(const std::filesystem::path& file) {
+  OutLock r;
+  const int fd = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd < 0) {
+    r.state = 2;
+    return r;
+  }
+  struct flock fl {};
+  fl.l_type = F_WRLCK;
+  fl.l_whence = SEEK_SET;
+  const int locked = ::fcntl(fd, F_SETLK, &fl);
+  const int err = errno;
+  if (locked != 0 && err != EACCES && err != EAGAIN) {
+    // A file system without locks (ENOLCK): run, unprotected, and say so.
+    std::fprintf(stderr,
+                 "sisph: warning: cannot lock %s (%s): another run could share the folder\n",
+                 file.c_str(), std::strerror(err));
+    return r;
+  }
+  if (locked != 0) {
+    char buf[256] = {};
+    const ssize_t n = ::pread(fd, buf, sizeof buf - 1, 0);
+    r.holder = n > 0 ? std::string(buf, static_cast<std::size_t>(n)) : std::string();
+    while (!r.holder.empty() && (r.holder.back() == '\n' || r.holder.back() == '\0'))
+      r.holder.pop_back();
+    struct flock q {};
+    q.l_type = F_WRLCK;
+    q.l_whence = SEEK_SET;
+    if (r.holder.empty() && ::fcntl(fd, F_GETLK, &q) == 0 && q.l_type != F_UNLCK)
+      r.holder = "pid " + std::to_string(q.l_pid);
+    ::close(fd);
+    r.state = 1;
+    return r;
+  }
+  char host[256] = {};
+  ::gethostname(host, sizeof host - 1);
+  const std::string who = "pid " + std::to_string(::getpid()) + " on " + std::string(host) + "\n";
+  if (::ftruncate(fd, 0) != 0 || ::pwrite(fd, who.data(), who.size(), 0) < 0)
+    std::fprintf(stderr, "sisph: warning: cannot write into %s: %s\n", file.c_str(),
+                 std::strerror(errno));
+  return r;  // fd stays open: closing it would release the lock
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -244,19 +301,24 @@ int main(int argc, char** argv) {
       const sisph::Scene scene = sisph::load_scene(args.scene, args.overrides);
       if (!args.restart.empty()) check_restart(scene, args.restart, rank);
       const std::filesystem::path out = args.out;
-      int ok = 1;
+      // The folder is this run's until it ends (a second run on it is refused and changes
+      // nothing there); scene.resolved.yaml is written when the run starts (Recorder::start),
+      // after the checks of a restart.
+      const auto lock_file = out / ".sisph.lock";
+      OutLock lock;
       if (rank == 0) {
-        // Whether the folder takes a file, leaving none: scene.resolved.yaml is written when the
-        // run starts (Recorder::start), after the checks of a restart.
         std::error_code ec;
         std::filesystem::create_directories(out, ec);
-        const auto probe = out / ".sisph-write-check";
-        ok = std::ofstream(probe).good() ? 1 : 0;
-        std::filesystem::remove(probe, ec);
+        lock = lock_output(lock_file);
       }
-      MPI_Bcast(&ok, 1, MPI_INT, 0, MPI_COMM_WORLD);
-      if (!ok)
+      MPI_Bcast(&lock.state, 1, MPI_INT, 0, MPI_COMM_WORLD);
+      if (lock.state == 2)
         throw sisph::InputError("cannot write into the output folder '" + out.string() + "'");
+      if (lock.state == 1)
+        throw sisph::InputError(
+            "--out " + out.string() + ": the folder is in use by another sisph run (" +
+            (lock.holder.empty() ? std::string("its pid unknown") : lock.holder) + ", holding " +
+            lock_file.string() + ")");
       sisph::RunOptions opts;
       opts.out_dir = out;
       opts.command_line = joined(argc, argv);

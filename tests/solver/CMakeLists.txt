@@ -44,6 +44,12 @@ if(TARGET sisph)
                    "${MPIEXEC_EXECUTABLE} --oversubscribe" ${CMAKE_SOURCE_DIR}/inputs/dambreak_2d.yaml
                    ${CMAKE_BINARY_DIR}/app_restart_rules)
   set_tests_properties(app_restart_rules PROPERTIES LABELS mpi PROCESSORS 2)
+  # --out is locked for the run's life: a second run on the folder is refused (exit 2).
+  add_test(NAME app_out_lock
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/app_out_lock.sh $<TARGET_FILE:sisph>
+                   "${MPIEXEC_EXECUTABLE} --oversubscribe" ${CMAKE_SOURCE_DIR}/inputs/dambreak_2d.yaml
+                   ${CMAKE_BINARY_DIR}/app_out_lock)
+  set_tests_properties(app_out_lock PROPERTIES LABELS mpi PROCESSORS 2)
   # An output folder that cannot be created: exit 2, the message and nothing else.
   add_test(NAME app_unwritable_output_exit_2
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/app_unwritable_output.sh $<TARGET_FILE:sisph>
