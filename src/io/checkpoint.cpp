@@ -3,9 +3,13 @@
 
 #include <hdf5.h>
 
+#include <algorithm>
 #include <array>
 #include <csignal>
+#include <cstdio>
 #include <cstdlib>
+#include <cstring>
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <system_error>
@@ -71,10 +75,30 @@ std::string field_name(int index) {
   return buf.data();
 }
 
+/// Checksums of datasets by name: the sum (mod 2^64) over the rows of FNV-1a of the row's global
+/// index and bytes, so that it does not depend on which rank wrote or reads which rows.
+using Checksums = std::map<std::string, std::uint64_t>;
+
+void add_rows(Checksums* sums, const std::string& name, const void* buf, std::size_t row_bytes,
+              std::int64_t offset, std::int64_t nlocal) {
+  if (sums == nullptr) return;
+  std::uint64_t& sum = (*sums)[name];
+  const auto* bytes = static_cast<const unsigned char*>(buf);
+  for (std::int64_t j = 0; j < nlocal; ++j) {
+    std::uint64_t h = 14695981039346656037ULL;
+    const auto row = static_cast<std::uint64_t>(offset + j);
+    for (int k = 0; k < 8; ++k) h = (h ^ ((row >> (8 * k)) & 0xFF)) * 1099511628211ULL;
+    const unsigned char* p = bytes + static_cast<std::size_t>(j) * row_bytes;
+    for (std::size_t k = 0; k < row_bytes; ++k) h = (h ^ p[k]) * 1099511628211ULL;
+    sum += h;
+  }
+}
+
 /// Writes rows [offset, offset + nlocal) of an nglobal x ncomp dataset (collective).
 void write_rows(hid_t file, const std::string& name, hid_t type, const void* buf,
                 std::int64_t nglobal, std::int64_t offset, std::int64_t nlocal, int ncomp,
-                hid_t dxpl) {
+                hid_t dxpl, Checksums* sums) {
+  add_rows(sums, name, buf, H5Tget_size(type) * static_cast<std::size_t>(ncomp), offset, nlocal);
   const int rank = ncomp == 1 ? 1 : 2;
   const std::array<hsize_t, 2> dims{static_cast<hsize_t>(nglobal), static_cast<hsize_t>(ncomp)};
   const std::array<hsize_t, 2> start{static_cast<hsize_t>(offset), 0};
@@ -95,7 +119,8 @@ void write_rows(hid_t file, const std::string& name, hid_t type, const void* buf
 /// Reads rows [offset, offset + nlocal) of a dataset (collective), checking its element type and
 /// component count against what this build expects.
 void read_rows(hid_t file, const std::filesystem::path& path, const std::string& name, hid_t type,
-               void* buf, std::int64_t offset, std::int64_t nlocal, int ncomp, hid_t dxpl) {
+               void* buf, std::int64_t offset, std::int64_t nlocal, int ncomp, hid_t dxpl,
+               Checksums* sums = nullptr) {
   const std::string where = "dataset " + name + " of checkpoint " + path.string();
   if (H5Lexists(file, name.c_str(), H5P_DEFAULT) <= 0) throw InputError("missing " + where);
   Id dset(H5Dopen2(file, name.c_str(), H5P_DEFAULT), H5Dclose, "cannot open " + where);
@@ -119,6 +144,7 @@ void read_rows(hid_t file, const std::filesystem::path& path, const std::string&
   double dummy = 0.0;
   check(H5Dread(dset.get(), type, mem.get(), space.get(), dxpl, buf != nullptr ? buf : &dummy),
         "cannot read " + where);
+  add_rows(sums, name, buf, H5Tget_size(type) * static_cast<std::size_t>(ncomp), offset, nlocal);
 }
 
 template <class T>
@@ -225,6 +251,49 @@ CheckpointHeader read_header(hid_t file, const std::filesystem::path& path) {
   return h;
 }
 
+/// The datasets' checksums, summed over the ranks (collective; every rank has the same names):
+/// attribute `checksum_names` (one name a line) and `checksums` (uint64, in that order).
+void write_checksums(hid_t file, MPI_Comm comm, const Checksums& sums) {
+  std::string names;
+  std::vector<std::uint64_t> values;
+  for (const auto& [name, sum] : sums) {
+    names += name + "\n";
+    values.push_back(sum);
+  }
+  MPI_Allreduce(MPI_IN_PLACE, values.data(), static_cast<int>(values.size()), MPI_UINT64_T, MPI_SUM,
+                comm);
+  write_attr(file, "checksum_names", names);
+  const hsize_t n = values.size();
+  Id space(H5Screate_simple(1, &n, nullptr), H5Sclose, "checksums");
+  Id attr(H5Acreate2(file, "checksums", H5T_NATIVE_UINT64, space.get(), H5P_DEFAULT, H5P_DEFAULT),
+          H5Aclose, "checkpoint attribute checksums");
+  check(H5Awrite(attr.get(), H5T_NATIVE_UINT64, values.data()), "checksums");
+}
+
+/// The checksums a file holds (empty for a file written before they were).
+Checksums read_checksums(hid_t file, const std::filesystem::path& path) {
+  Checksums out;
+  if (H5Aexists(file, "checksum_names") <= 0 || H5Aexists(file, "checksums") <= 0) return out;
+  const std::string names = read_string_attr(file, path, "checksum_names");
+  const std::string where = "attribute checksums of checkpoint " + path.string();
+  Id attr(H5Aopen(file, "checksums", H5P_DEFAULT), H5Aclose, where);
+  Id space(H5Aget_space(attr.get()), H5Sclose, where);
+  const hssize_t n = H5Sget_simple_extent_npoints(space.get());
+  if (n < 0 || n > 4096) throw InputError(where + " has an unexpected size");
+  std::vector<std::uint64_t> values(static_cast<std::size_t>(n));
+  if (n > 0) check(H5Aread(attr.get(), H5T_NATIVE_UINT64, values.data()), "cannot read " + where);
+  std::size_t at = 0, k = 0;
+  while (at < names.size()) {
+    const std::size_t e = names.find('\n', at);
+    if (e == std::string::npos || k >= values.size())
+      throw InputError("attribute checksum_names of checkpoint " + path.string() +
+                       " does not match its checksums");
+    out[names.substr(at, e - at)] = values[k++];
+    at = e + 1;
+  }
+  return out;
+}
+
 /// Test hook (docs/reliability.md): SISPH_TEST_KILL_IN_CHECKPOINT=N kills this process with
 /// SIGKILL on rank 0 during its N-th checkpoint write, after the data and before the rename.
 void test_kill_hook(MPI_Comm comm) {
@@ -257,6 +326,58 @@ std::string capture(F&& f) {
   return {};
 }
 
+/// What read_checkpoint read against the file's checksums and against itself (kinds in range,
+/// ids unique and non-negative on each rank; not the positions: a failed_state.h5 may hold the
+/// non-finite ones that stopped its run), before anything uses it.
+/// Collective: every rank throws the same InputError naming the file and the dataset.
+template <int D>
+void verify(MPI_Comm comm, const std::filesystem::path& path, const CheckpointState<D>& st,
+            Checksums& sums, const Checksums& stored) {
+  const int rank = comm_rank(comm);
+  if (stored.empty()) {
+    if (rank == 0)
+      std::fprintf(stderr,
+                   "sisph: warning: checkpoint %s holds no checksums (an older sisph wrote it): "
+                   "its data are not verified\n",
+                   path.c_str());
+  } else {
+    std::vector<std::string> names;
+    std::vector<std::uint64_t> values;
+    for (const auto& [name, sum] : stored) {
+      // The partition is read only at the rank count that wrote it; the writers' ranks never.
+      if ((!st.same_rank_count && name.starts_with("partition")) || name == "particles/rank")
+        continue;
+      names.push_back(name);
+      values.push_back(sums[name]);
+    }
+    MPI_Allreduce(MPI_IN_PLACE, values.data(), static_cast<int>(values.size()), MPI_UINT64_T,
+                  MPI_SUM, comm);
+    for (std::size_t k = 0; k < names.size(); ++k)
+      if (values[k] != stored.at(names[k]))
+        throw InputError("checkpoint " + path.string() + ": dataset " + names[k] +
+                         " does not match its checksum (the file is corrupt)");
+  }
+  const auto& P = st.particles;
+  int bad = 0;  // 1 kind, 2 id: the first found here
+  for (std::size_t i = 0; i < P.n_owned && bad == 0; ++i)
+    if (static_cast<unsigned>(P.kind[i]) > static_cast<unsigned>(Kind::Body)) bad = 1;
+  std::vector<std::int64_t> ids(P.gid.begin(), P.gid.begin() + P.n_owned);
+  std::sort(ids.begin(), ids.end());
+  if (bad == 0 && ((!ids.empty() && ids.front() < 0) ||
+                   std::adjacent_find(ids.begin(), ids.end()) != ids.end()))
+    bad = 2;
+  // The dataset of each field: its index in for_each_field (kind 4, gid 3).
+  bad = all_max(comm, bad);
+  if (bad == 1)
+    throw InputError("checkpoint " + path.string() +
+                     ": dataset particles/field_04 (kind) holds a kind other than fluid, wall or "
+                     "body (the file is corrupt)");
+  if (bad == 2)
+    throw InputError("checkpoint " + path.string() +
+                     ": dataset particles/field_03 (gid) holds a negative or repeated id (the "
+                     "file is corrupt)");
+}
+
 }  // namespace
 
 template <int D>
@@ -273,6 +394,7 @@ void write_checkpoint(MPI_Comm comm, const std::filesystem::path& path,
   const std::int64_t pglobal = all_sum(comm, plocal);
   const std::int64_t poffset = exclusive_scan(comm, plocal);
 
+  Checksums sums;
   std::string error = capture([&] {
     Id fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "H5Pcreate");
     check(H5Pset_fapl_mpio(fapl.get(), comm, MPI_INFO_NULL), "H5Pset_fapl_mpio");
@@ -286,24 +408,25 @@ void write_checkpoint(MPI_Comm comm, const std::filesystem::path& path,
       particles.for_each_field([&](auto& a) {
         using L = Layout<value_of<decltype(a)>>;
         write_rows(file.get(), field_name(index++), native<typename L::Scalar>(), a.data(), nglobal,
-                   offset, nlocal, L::ncomp, dxpl.get());
+                   offset, nlocal, L::ncomp, dxpl.get(), &sums);
       });
       const std::vector<std::int32_t> owner(particles.n_owned, rank);
       write_rows(file.get(), "particles/rank", H5T_NATIVE_INT32, owner.data(), nglobal, offset,
-                 nlocal, 1, dxpl.get());
-      write_rows(file.get(), "rank_counts", H5T_NATIVE_INT64, &nlocal, size, rank, 1, 1,
-                 dxpl.get());
+                 nlocal, 1, dxpl.get(), &sums);
+      write_rows(file.get(), "rank_counts", H5T_NATIVE_INT64, &nlocal, size, rank, 1, 1, dxpl.get(),
+                 &sums);
       write_rows(file.get(), "partition", H5T_NATIVE_UINT8, partition.data(), pglobal, poffset,
-                 plocal, 1, dxpl.get());
+                 plocal, 1, dxpl.get(), &sums);
       write_rows(file.get(), "partition_sizes", H5T_NATIVE_INT64, &plocal, size, rank, 1, 1,
-                 dxpl.get());
+                 dxpl.get(), &sums);
       const auto nits = static_cast<std::int64_t>(ppe_iterations.size());
       write_rows(file.get(), "ppe_iterations", H5T_NATIVE_INT32, ppe_iterations.data(), nits, 0,
-                 rank == 0 ? nits : 0, 1, dxpl.get());
+                 rank == 0 ? nits : 0, 1, dxpl.get(), &sums);
       const auto nbody = static_cast<std::int64_t>(body_state.size());
       write_rows(file.get(), "bodies", H5T_NATIVE_DOUBLE, body_state.data(), nbody, 0,
-                 rank == 0 ? nbody : 0, 1, dxpl.get());
+                 rank == 0 ? nbody : 0, 1, dxpl.get(), &sums);
       write_header(file.get(), header, index);
+      write_checksums(file.get(), comm, sums);
     }
     test_kill_hook(comm);
     file.close("cannot close " + tmp.string());
@@ -339,6 +462,8 @@ CheckpointState<D> read_checkpoint(MPI_Comm comm, const std::filesystem::path& p
   }
   CheckpointState<D> st;
   bool input_error = false;
+  Checksums sums, stored;
+  Checksums* whole = rank == 0 ? &sums : nullptr;  // datasets every rank reads whole: rank 0's
   error = capture([&] {
     try {
       Id fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "H5Pcreate");
@@ -348,6 +473,7 @@ CheckpointState<D> read_checkpoint(MPI_Comm comm, const std::filesystem::path& p
       Id dxpl(H5Pcreate(H5P_DATASET_XFER), H5Pclose, "H5Pcreate");
       check(H5Pset_dxpl_mpio(dxpl.get(), H5FD_MPIO_COLLECTIVE), "H5Pset_dxpl_mpio");
       st.header = read_header(file.get(), path);
+      stored = read_checksums(file.get(), path);
       const CheckpointHeader& h = st.header;
       if (h.dimension != D)
         throw InputError("checkpoint " + path.string() + " is " + std::to_string(h.dimension) +
@@ -361,9 +487,14 @@ CheckpointState<D> read_checkpoint(MPI_Comm comm, const std::filesystem::path& p
       st.same_rank_count = h.ranks == size;
       std::vector<std::int64_t> counts(static_cast<std::size_t>(h.ranks));
       read_rows(file.get(), path, "rank_counts", H5T_NATIVE_INT64, counts.data(), 0, h.ranks, 1,
-                dxpl.get());
+                dxpl.get(), whole);
       std::int64_t nglobal = 0;
-      for (auto c : counts) nglobal += c;
+      for (auto c : counts) {
+        if (c < 0 || c > (std::int64_t{1} << 48))
+          throw InputError("dataset rank_counts of checkpoint " + path.string() + " holds " +
+                           std::to_string(c) + " particles for a rank (the file is corrupt)");
+        nglobal += c;
+      }
       std::int64_t offset = 0, nlocal = 0;
       if (st.same_rank_count) {
         for (int r = 0; r < rank; ++r) offset += counts[static_cast<std::size_t>(r)];
@@ -378,17 +509,21 @@ CheckpointState<D> read_checkpoint(MPI_Comm comm, const std::filesystem::path& p
       st.particles.for_each_field([&](auto& a) {
         using L = Layout<value_of<decltype(a)>>;
         read_rows(file.get(), path, field_name(index++), native<typename L::Scalar>(), a.data(),
-                  offset, nlocal, L::ncomp, dxpl.get());
+                  offset, nlocal, L::ncomp, dxpl.get(), &sums);
       });
       if (st.same_rank_count) {
         std::vector<std::int64_t> psizes(static_cast<std::size_t>(size));
         read_rows(file.get(), path, "partition_sizes", H5T_NATIVE_INT64, psizes.data(), 0, size, 1,
-                  dxpl.get());
+                  dxpl.get(), whole);
+        for (const auto ps : psizes)
+          if (ps < 0 || ps > (std::int64_t{1} << 40))
+            throw InputError("dataset partition_sizes of checkpoint " + path.string() +
+                             " holds a size of " + std::to_string(ps) + " (the file is corrupt)");
         std::int64_t poff = 0;
         for (int r = 0; r < rank; ++r) poff += psizes[static_cast<std::size_t>(r)];
         st.partition.resize(static_cast<std::size_t>(psizes[static_cast<std::size_t>(rank)]));
         read_rows(file.get(), path, "partition", H5T_NATIVE_UINT8, st.partition.data(), poff,
-                  static_cast<std::int64_t>(st.partition.size()), 1, dxpl.get());
+                  static_cast<std::int64_t>(st.partition.size()), 1, dxpl.get(), &sums);
       }
       // The series every rank reads whole (written by rank 0).
       auto read_series = [&](const char* name, hid_t type, auto& out) {
@@ -399,7 +534,7 @@ CheckpointState<D> read_checkpoint(MPI_Comm comm, const std::filesystem::path& p
         H5Sget_simple_extent_dims(space.get(), &n, nullptr);
         out.resize(n);
         read_rows(file.get(), path, name, type, out.data(), 0, static_cast<std::int64_t>(n), 1,
-                  dxpl.get());
+                  dxpl.get(), whole);
       };
       read_series("ppe_iterations", H5T_NATIVE_INT32, st.ppe_iterations);
       read_series("bodies", H5T_NATIVE_DOUBLE, st.body_state);
@@ -418,6 +553,7 @@ CheckpointState<D> read_checkpoint(MPI_Comm comm, const std::filesystem::path& p
     }
   }
   agree(comm, error, "reading checkpoint: ");
+  verify<D>(comm, path, st, sums, stored);
   return st;
 }
 

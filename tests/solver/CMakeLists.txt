@@ -50,6 +50,12 @@ if(TARGET sisph)
                    "${MPIEXEC_EXECUTABLE} --oversubscribe" ${CMAKE_SOURCE_DIR}/inputs/dambreak_2d.yaml
                    ${CMAKE_BINARY_DIR}/app_out_lock)
   set_tests_properties(app_out_lock PROPERTIES LABELS mpi PROCESSORS 2)
+  # Corrupt checkpoint bytes are bad input naming the file and the dataset.
+  add_test(NAME app_checkpoint_corrupt
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/app_checkpoint_corrupt.sh $<TARGET_FILE:sisph>
+                   "${MPIEXEC_EXECUTABLE} --oversubscribe" ${CMAKE_SOURCE_DIR}/inputs/dambreak_2d.yaml
+                   ${CMAKE_BINARY_DIR}/app_checkpoint_corrupt)
+  set_tests_properties(app_checkpoint_corrupt PROPERTIES LABELS mpi PROCESSORS 2)
   # An output folder that cannot be created: exit 2, the message and nothing else.
   add_test(NAME app_unwritable_output_exit_2
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/app_unwritable_output.sh $<TARGET_FILE:sisph>
