@@ -46,11 +46,15 @@ case $mode in
 usr1_early)
   "$sisph" run "$scene" --out run $common --set time.end=0.1 >run.log 2>&1 &
   pid=$!
-  # The first moment the process catches any signal: the start of main, before MPI_Init.
+  # The first moment sisph (exec'd: not the shell forked for it, whose handlers are the
+  # shell's) catches any signal: the start of main, before MPI_Init.
+  exe=$(readlink -f "$sisph")
   i=0
   while :; do
-    cgt=$(awk '/^SigCgt/ {print $2}' /proc/$pid/status 2>/dev/null)
-    [ -n "$cgt" ] && [ $((0x$cgt)) -ne 0 ] && break
+    if [ "$(readlink /proc/$pid/exe 2>/dev/null)" = "$exe" ]; then
+      cgt=$(awk '/^SigCgt/ {print $2}' /proc/$pid/status 2>/dev/null)
+      [ -n "$cgt" ] && [ $((0x$cgt)) -ne 0 ] && break
+    fi
     i=$((i + 1))
     [ $i -lt 20000 ] || fail "the run never caught a signal"
   done
