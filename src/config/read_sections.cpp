@@ -1,5 +1,7 @@
 // The scene's mappings of single values: domain, fluid, particles, time, pressure, shifting,
 // boundary, coupling, output.
+#include <cmath>
+
 #include "sections.hpp"
 
 namespace sisph::config {
@@ -25,9 +27,22 @@ void read_fluid(const Reader& r, const MapView& root, Scene& s) {
   if (dim == 3) s.fluid.gravity = Vec3{0.0, 0.0, s.fluid.gravity[1]};
   const auto m = section(r, root, "fluid");
   if (!m) return;
+  // Physical bounds: denser than any material (osmium: 22 600 kg/m^3) or a gravity of 1e5 g
+  // would make pressures of no physical meaning, and at 1e308 the PPE's matrix overflows (KSP
+  // DIVERGED_NANORINF in step 1, no key named).
   s.fluid.density = m->number("density", s.fluid.density, kPositive);
+  if (s.fluid.density > kMaxDensity)
+    r.fail(*m->get("density"), "must be at most " + fmt(kMaxDensity) +
+                                   " kg/m^3 (denser than any material), got " +
+                                   fmt(s.fluid.density));
   s.fluid.viscosity = m->number("viscosity", s.fluid.viscosity, kNonNegative);
-  if (const auto g = m->get("gravity")) s.fluid.gravity = r.vector(*g, dim);
+  if (const auto g = m->get("gravity")) {
+    s.fluid.gravity = r.vector(*g, dim);
+    const double gn = std::hypot(s.fluid.gravity[0], s.fluid.gravity[1], s.fluid.gravity[2]);
+    if (!(gn <= kMaxGravity))
+      r.fail(*g, "its magnitude must be at most " + fmt(kMaxGravity) + " m/s^2 (1e5 g), got " +
+                     fmt(gn));
+  }
   s.fluid.turbulence = m->choice("turbulence", kTurbulence, s.fluid.turbulence);
   s.fluid.smagorinsky_coefficient =
       m->number("smagorinsky_coefficient", s.fluid.smagorinsky_coefficient, kPositive);
@@ -70,6 +85,11 @@ void read_time(const Reader& r, const MapView& root, Scene& s) {
   if (s.time.dt > s.time.end)
     r.fail(*dt, "the fixed step must be at most time.end = " + fmt(s.time.end) + ", got " +
                     fmt(s.time.dt));
+  // A run that could never end: more steps than any machine takes (1e9 steps of even 1e4
+  // particles are 1e13 particle updates, years at today's rates).
+  if (s.time.dt > 0.0 && !(s.time.end / s.time.dt <= kMaxSteps))
+    r.fail(*dt, "the fixed step " + fmt(s.time.dt) + " s makes " + fmt(s.time.end / s.time.dt) +
+                    " steps to time.end = " + fmt(s.time.end) + " s, more than " + fmt(kMaxSteps));
 }
 
 void read_pressure(const Reader& r, const MapView& root, Scene& s) {

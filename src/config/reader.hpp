@@ -53,6 +53,11 @@ inline constexpr Range kUnit{0.0, 1.0, false, false};  // [0, 1]
 inline constexpr Range kOpenUnit{0.0, 1.0, true, true};
 /// The stability limit of pressure.alpha with consistent operators (docs/method.md, step 5).
 inline constexpr double kAlphaLimit = 2.0 / 3.0;
+/// Physical bounds of the scene (docs/scene-reference.md): fluid.density [kg/m^3], the magnitude
+/// of fluid.gravity [m/s^2] (1e5 g) and the steps of a fixed time.dt to time.end.
+inline constexpr double kMaxDensity = 1e6;
+inline constexpr double kMaxGravity = 9.81e5;
+inline constexpr double kMaxSteps = 1e9;
 
 /// A `--set KEY=VALUE` override, parsed and checked against the key table (overrides.hpp).
 struct Override {

@@ -254,7 +254,9 @@ TEST(SceneLoader, RoundTripIsExactForAwkwardValues) {
   s.fluid.gravity = {0.1, 0.2, -9.80665};
   s.particles.spacing = 1.0 / 7.0 * 1e-3;
   s.time.end = 12345.678901234567;
-  s.time.dt = 2.2250738585072014e-308;  // smallest normal double
+  // The double just above 0.01 (the smallest normal double, as before, is now refused: 5e311
+  // steps to time.end).
+  s.time.dt = std::nextafter(0.01, 1.0);
   s.time.dt_max = 1.7976931348623157e308;
   s.pressure.solver.ksp_type = "gmres";
   s.pressure.solver.pc_type = "none";
