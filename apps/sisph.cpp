@@ -3,16 +3,22 @@
 //   sisph check SCENE.yaml [--set KEY=VALUE]...
 //   sisph info CHECKPOINT.h5
 //   sisph --help | --version | COMMAND --help   (stdout, exit status 0)
-// Exit status: 0 success, 2 bad input (scene or command line), 3 run-time failure.
+// Exit status: 0 success, 2 bad input (scene or command line), 3 run-time failure, 4 stopped by
+// SIGTERM, SIGINT or SIGHUP (checkpoint and summary written).
+#include <fcntl.h>
 #include <mpi.h>
+#include <unistd.h>
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <string>
 #include <vector>
 
+#include "sisph/config/restart_rules.hpp"
 #include "sisph/config/scene_loader.hpp"
 #include "sisph/core/error.hpp"
 #include "sisph/core/mpi.hpp"
@@ -42,7 +48,8 @@ constexpr const char* kHelp =
     "  -h, --help   print this help (COMMAND --help: that command's)\n"
     "  --version    print the version and the git commit sisph was built from\n"
     "\n"
-    "Exit status: 0 success, 2 bad input (scene or command line), 3 run-time failure.\n";
+    "Exit status: 0 success, 2 bad input (scene or command line), 3 run-time failure,\n"
+    "4 stopped by SIGTERM, SIGINT or SIGHUP (checkpoint and summary written).\n";
 
 constexpr const char* kSetHelp =
     "  --set KEY=VALUE        override a scene key (dotted path, list elements by index:\n"
@@ -63,7 +70,9 @@ constexpr const char* kRunHelpTail =
     "\n"
     "PETSc options (one dash) go to the pressure solver under the prefix ppe_ (-ppe_ksp_type cg,\n"
     "-ppe_ksp_rtol 1e-10, -ppe_ksp_monitor); -log_view profiles the step's phases.\n"
-    "Exit status: 0 success, 2 bad input, 3 run-time failure.\n";
+    "SIGUSR1 writes a checkpoint at the end of the step; SIGTERM, SIGINT and SIGHUP stop the run\n"
+    "there, after writing a checkpoint and summary.json.\n"
+    "Exit status: 0 success, 2 bad input, 3 run-time failure, 4 stopped by a signal.\n";
 
 constexpr const char* kCheckHelp =
     "usage: sisph check SCENE.yaml [--set KEY=VALUE]...\n"
@@ -171,9 +180,89 @@ void check_scene(MPI_Comm comm, const sisph::Scene& scene) {
                 static_cast<long long>(c.total()));
 }
 
+/// A restart's scene against the one its checkpoint was written with (the restart rules,
+/// docs/reliability.md); every rank reads the header and decides alike. Throws InputError.
+void check_restart(const sisph::Scene& scene, const std::string& file, int rank) {
+  const sisph::CheckpointHeader h = sisph::read_checkpoint_header(file);
+  if (h.dimension != scene.dimension)
+    throw sisph::InputError("--restart " + file +
+                            ": dimension: a restart may not change it (the "
+                            "checkpoint's run has " +
+                            std::to_string(h.dimension) + ", the scene now " +
+                            std::to_string(scene.dimension) + ")");
+  if (h.scene_yaml.empty()) {
+    if (rank == 0)
+      std::fprintf(stderr,
+                   "sisph: warning: checkpoint %s does not hold its scene (an older sisph wrote "
+                   "it): the restart cannot check that the scene is unchanged\n",
+                   file.c_str());
+    return;
+  }
+  const sisph::Scene written = sisph::parse_scene(h.scene_yaml, file + " (its scene)");
+  const std::string change = sisph::restart_change(written, scene);
+  if (!change.empty()) throw sisph::InputError("--restart " + file + ": " + change);
+}
+
+/// How taking the output folder's lock went (lock_output).
+struct OutLock {
+  int state = 0;       ///< 0 taken, 1 held by another run, 2 the folder takes no file
+  std::string holder;  ///< with 1: who holds it ("pid P on HOST"), as that run wrote it
+};
+
+/// Locks the output folder for this process's life (rank 0): an fcntl write lock on
+/// DIR/.sisph.lock (POSIX locks work on NFS too), released by the kernel when the process ends
+/// however it ends. The holder writes its pid and host into the file for the run it refuses. The
+/// file is left in place (removing it would let two runs hold locks on two files).
+OutLock lock_output(const std::filesystem::path& file) {
+  OutLock r;
+  const int fd = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd < 0) {
+    r.state = 2;
+    return r;
+  }
+  struct flock fl {};
+  fl.l_type = F_WRLCK;
+  fl.l_whence = SEEK_SET;
+  const int locked = ::fcntl(fd, F_SETLK, &fl);
+  const int err = errno;
+  if (locked != 0 && err != EACCES && err != EAGAIN) {
+    // A file system without locks (ENOLCK): run, unprotected, and say so.
+    std::fprintf(stderr,
+                 "sisph: warning: cannot lock %s (%s): another run could share the folder\n",
+                 file.c_str(), std::strerror(err));
+    return r;
+  }
+  if (locked != 0) {
+    char buf[256] = {};
+    const ssize_t n = ::pread(fd, buf, sizeof buf - 1, 0);
+    r.holder = n > 0 ? std::string(buf, static_cast<std::size_t>(n)) : std::string();
+    while (!r.holder.empty() && (r.holder.back() == '\n' || r.holder.back() == '\0'))
+      r.holder.pop_back();
+    struct flock q {};
+    q.l_type = F_WRLCK;
+    q.l_whence = SEEK_SET;
+    if (r.holder.empty() && ::fcntl(fd, F_GETLK, &q) == 0 && q.l_type != F_UNLCK)
+      r.holder = "pid " + std::to_string(q.l_pid);
+    ::close(fd);
+    r.state = 1;
+    return r;
+  }
+  char host[256] = {};
+  ::gethostname(host, sizeof host - 1);
+  const std::string who = "pid " + std::to_string(::getpid()) + " on " + std::string(host) + "\n";
+  if (::ftruncate(fd, 0) != 0 || ::pwrite(fd, who.data(), who.size(), 0) < 0)
+    std::fprintf(stderr, "sisph: warning: cannot write into %s: %s\n", file.c_str(),
+                 std::strerror(errno));
+  return r;  // fd stays open: closing it would release the lock
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  // A run's signal handlers from the start (MPI_Init and PETSc's start-up take a good part of a
+  // second, in which SIGUSR1 used to kill the run), again after PETSc's below.
+  const bool run = argc >= 2 && std::string(argv[1]) == "run";
+  if (run) sisph::install_signal_handlers();
   MPI_Init(&argc, &argv);
   const int rank = sisph::comm_rank(MPI_COMM_WORLD);
   int status = 0;
@@ -189,6 +278,9 @@ int main(int argc, char** argv) {
     int pargc = static_cast<int>(args.petsc_argv.size()) - 1;
     char** pargv = args.petsc_argv.data();
     sisph::PetscSession petsc(&pargc, &pargv);
+    // Again, over PETSc's (which printed a traceback for SIGHUP): a run checkpoints on SIGUSR1
+    // and stops cleanly on SIGTERM, SIGINT and SIGHUP.
+    if (run) sisph::install_signal_handlers();
     if (args.command == "info") {
       // A checkpoint's header (a failed_state.h5 too): what it holds and why it was written.
       const sisph::CheckpointHeader h = sisph::read_checkpoint_header(args.scene);
@@ -207,24 +299,34 @@ int main(int argc, char** argv) {
         check_scene<3>(MPI_COMM_WORLD, scene);
     } else {
       const sisph::Scene scene = sisph::load_scene(args.scene, args.overrides);
+      if (!args.restart.empty()) check_restart(scene, args.restart, rank);
       const std::filesystem::path out = args.out;
-      int ok = 1;
+      // The folder is this run's until it ends (a second run on it is refused and changes
+      // nothing there); scene.resolved.yaml is written when the run starts (Recorder::start),
+      // after the checks of a restart.
+      const auto lock_file = out / ".sisph.lock";
+      OutLock lock;
       if (rank == 0) {
         std::error_code ec;
         std::filesystem::create_directories(out, ec);
-        std::ofstream resolved(out / "scene.resolved.yaml");
-        resolved << sisph::scene_to_yaml(scene);
-        ok = resolved.good() ? 1 : 0;
+        lock = lock_output(lock_file);
       }
-      MPI_Bcast(&ok, 1, MPI_INT, 0, MPI_COMM_WORLD);
-      if (!ok)
+      MPI_Bcast(&lock.state, 1, MPI_INT, 0, MPI_COMM_WORLD);
+      if (lock.state == 2)
         throw sisph::InputError("cannot write into the output folder '" + out.string() + "'");
+      if (lock.state == 1)
+        throw sisph::InputError(
+            "--out " + out.string() + ": the folder is in use by another sisph run (" +
+            (lock.holder.empty() ? std::string("its pid unknown") : lock.holder) + ", holding " +
+            lock_file.string() + ")");
       sisph::RunOptions opts;
       opts.out_dir = out;
       opts.command_line = joined(argc, argv);
-      sisph::install_checkpoint_signal_handler();
-      sisph::run_scene(MPI_COMM_WORLD, scene, opts, args.restart);
+      opts.resolved_scene = sisph::scene_to_yaml(scene);
+      const int stopped_by = sisph::run_scene(MPI_COMM_WORLD, scene, opts, args.restart);
       if (rank == 0) std::printf("outputs in %s\n", out.string().c_str());
+      // Stopped by a signal, with its checkpoint and summary written (docs/reliability.md).
+      if (stopped_by != 0) status = 4;
     }
   } catch (const sisph::InputError& e) {
     if (rank == 0) std::fprintf(stderr, "sisph: error: %s\n", e.what());

@@ -1,6 +1,8 @@
 #include "recorder.hpp"
 
+#include <array>
 #include <cstdio>
+#include <fstream>
 
 #include "sisph/io/checkpoint.hpp"
 
@@ -161,6 +163,10 @@ void Recorder<D>::progress_line() {
 
 template <int D>
 void Recorder<D>::start() {
+  // Only now, the particles made or the checkpoint accepted: a refused restart leaves the
+  // folder of the run it would continue as it was.
+  if (run_.rank == 0 && !run_.options.out_dir.empty() && !run_.options.resolved_scene.empty())
+    std::ofstream(run_.options.out_dir / "scene.resolved.yaml") << run_.options.resolved_scene;
   progress_ = ProgressClock(run_.scene.output.progress_interval);
   progress_.start(MPI_Wtime(), run_.t);
   banner();
@@ -186,7 +192,9 @@ void Recorder<D>::after_step() {
 
 template <int D>
 void Recorder<D>::finish() {
-  if (last_output_step_ != run_.nstep) write_particles();
+  // A run stopped by a signal writes no particle file after its checkpoint: a restart from it
+  // then continues the outputs as they were when it was written.
+  if (stop_signal_ == 0 && last_output_step_ != run_.nstep) write_particles();
   progress_line();  // unless the last step printed its line
   write_summary();
 }
@@ -194,14 +202,26 @@ void Recorder<D>::finish() {
 template <int D>
 void Recorder<D>::checkpoint_if_due(double eps) {
   const auto& r = run_;
-  const int asked = all_max(r.comm, detail::take_checkpoint_request() ? 1 : 0);
+  // One reduction a step: a checkpoint asked for (SIGUSR1) and a stop signal, on any rank.
+  std::array<int, 2> flags{detail::take_checkpoint_request() ? 1 : 0,
+                           detail::pending_stop_signal()};
+  MPI_Allreduce(MPI_IN_PLACE, flags.data(), 2, MPI_INT, MPI_MAX, r.comm);
+  const int asked = flags[0];
+  stop_signal_ = flags[1];
   const double every = r.scene.output.checkpoint_interval;
   const bool due = every > 0.0 && r.t >= next_checkpoint_ - eps;
   if (due)
     while (next_checkpoint_ <= r.t + eps) next_checkpoint_ += every;
-  if ((asked == 0 && !due) || r.options.out_dir.empty()) return;
   const auto file = r.options.out_dir / "checkpoint.h5";
-  save_checkpoint(file, asked != 0 ? "signal" : "interval");
+  if (stop_signal_ != 0 && r.rank == 0)
+    std::fprintf(stderr, "sisph: stopped by %s after step %ld (t = %.6g s)%s%s\n",
+                 signal_name(stop_signal_), r.nstep, r.t,
+                 r.options.out_dir.empty() ? "" : ": continue with --restart ",
+                 r.options.out_dir.empty() ? "" : file.c_str());
+  if ((asked == 0 && stop_signal_ == 0 && !due) || r.options.out_dir.empty()) return;
+  save_checkpoint(file, stop_signal_ != 0 ? std::string("signal ") + signal_name(stop_signal_)
+                        : asked != 0      ? std::string("signal")
+                                          : std::string("interval"));
   if (r.rank == 0 && r.options.progress)
     std::printf("checkpoint at step %ld, t = %.6g s: %s\n", r.nstep, r.t, file.c_str());
 }
@@ -223,6 +243,12 @@ void Recorder<D>::save_checkpoint(const std::filesystem::path& file, const std::
   hd.outputs_written = writer_ ? writer_->outputs_written() : 0;
   hd.repartitions = r.domain.repartition_count();
   hd.reason = reason;
+  hd.scene_yaml = r.options.resolved_scene;
+  const auto& bc = r.boundary_counts;
+  hd.run_counts = {static_cast<double>(bc.fluid_removed), static_cast<double>(bc.fluid_removed_max),
+                   static_cast<double>(bc.first_removal_step), bc.first_removal_time,
+                   static_cast<double>(bc.first_removal_side)};
+  for (const long n : bc.fluid_removed_side) hd.run_counts.push_back(static_cast<double>(n));
   sisph::write_checkpoint<D>(r.comm, file, hd, r.P, r.domain.partition_state(),
                              r.ppe_counters.iterations, r.coupling.pack());
   // A restart migrates at its first step and sets its preconditioner up anew (neither the
@@ -269,6 +295,18 @@ void Recorder<D>::restore(const std::filesystem::path& file) {
   last_output_step_ = static_cast<long>(hd.last_output_step);
   r.ppe_counters.iterations = std::move(st.ppe_iterations);
   r.coupling.unpack(st.body_state);
+  // The outflow counts go on (a file written before they were saved starts them at zero).
+  const auto& rc = hd.run_counts;
+  auto& bc = r.boundary_counts;
+  if (rc.size() == 5 + bc.fluid_removed_side.size()) {
+    bc.fluid_removed = static_cast<long>(rc[0]);
+    bc.fluid_removed_max = static_cast<long>(rc[1]);
+    bc.first_removal_step = static_cast<long>(rc[2]);
+    bc.first_removal_time = rc[3];
+    bc.first_removal_side = static_cast<int>(rc[4]);
+    for (std::size_t k = 0; k < bc.fluid_removed_side.size(); ++k)
+      bc.fluid_removed_side[k] = static_cast<long>(rc[5 + k]);
+  }
   restarted_from_ = file;
   if (r.options.out_dir.empty()) return;
   // The run's own folder holds its earlier outputs: continue them; another folder starts anew.

@@ -30,6 +30,32 @@ if(TARGET sisph)
                      ${CMAKE_BINARY_DIR}/app_checkpoint_${mode})
     set_tests_properties(app_checkpoint_${mode} PROPERTIES LABELS mpi PROCESSORS 2 TIMEOUT 300)
   endforeach()
+  # SIGUSR1 early, SIGTERM, SIGHUP, and SIGINT to one rank of two (docs/reliability.md, "Signals").
+  foreach(mode usr1_early term hup int2)
+    add_test(NAME app_signal_${mode}
+             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/app_signal.sh ${mode} $<TARGET_FILE:sisph>
+                     "${MPIEXEC_EXECUTABLE} --oversubscribe" ${CMAKE_SOURCE_DIR}/inputs/dambreak_2d.yaml
+                     ${CMAKE_BINARY_DIR}/app_signal_${mode})
+    set_tests_properties(app_signal_${mode} PROPERTIES LABELS mpi PROCESSORS 2 TIMEOUT 120)
+  endforeach()
+  # What a restart may change; a refused restart changes nothing (docs/reliability.md).
+  add_test(NAME app_restart_rules
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/app_restart_rules.sh $<TARGET_FILE:sisph>
+                   "${MPIEXEC_EXECUTABLE} --oversubscribe" ${CMAKE_SOURCE_DIR}/inputs/dambreak_2d.yaml
+                   ${CMAKE_BINARY_DIR}/app_restart_rules)
+  set_tests_properties(app_restart_rules PROPERTIES LABELS mpi PROCESSORS 2)
+  # --out is locked for the run's life: a second run on the folder is refused (exit 2).
+  add_test(NAME app_out_lock
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/app_out_lock.sh $<TARGET_FILE:sisph>
+                   "${MPIEXEC_EXECUTABLE} --oversubscribe" ${CMAKE_SOURCE_DIR}/inputs/dambreak_2d.yaml
+                   ${CMAKE_BINARY_DIR}/app_out_lock)
+  set_tests_properties(app_out_lock PROPERTIES LABELS mpi PROCESSORS 2)
+  # Corrupt checkpoint bytes are bad input naming the file and the dataset.
+  add_test(NAME app_checkpoint_corrupt
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/app_checkpoint_corrupt.sh $<TARGET_FILE:sisph>
+                   "${MPIEXEC_EXECUTABLE} --oversubscribe" ${CMAKE_SOURCE_DIR}/inputs/dambreak_2d.yaml
+                   ${CMAKE_BINARY_DIR}/app_checkpoint_corrupt)
+  set_tests_properties(app_checkpoint_corrupt PROPERTIES LABELS mpi PROCESSORS 2)
   # An output folder that cannot be created: exit 2, the message and nothing else.
   add_test(NAME app_unwritable_output_exit_2
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/app_unwritable_output.sh $<TARGET_FILE:sisph>
@@ -73,6 +99,12 @@ radius: 0.001}, density: 2000, position: [0.2, 0.2]}")
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/app_ends_at_end_time.sh $<TARGET_FILE:sisph>
                    ${hydrostatic} ${CMAKE_BINARY_DIR}/app_ends_at_end_time)
   set_tests_properties(app_ends_at_end_time PROPERTIES LABELS unit)
+  # domain.outflow: fluid leaving the domain is removed and counted, or stops the run.
+  add_test(NAME app_outflow
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/app_outflow.sh $<TARGET_FILE:sisph>
+                   "${MPIEXEC_EXECUTABLE} --oversubscribe"
+                   ${CMAKE_CURRENT_SOURCE_DIR}/scenes/outflow_2d.yaml ${CMAKE_BINARY_DIR}/app_outflow)
+  set_tests_properties(app_outflow PROPERTIES LABELS mpi PROCESSORS 2)
   add_test(NAME app_bad_scene_exit_2
            COMMAND sh -c "$<TARGET_FILE:sisph> check ${CMAKE_SOURCE_DIR}/inputs/dambreak_2d.yaml --set particles.spcing=1; test $? -eq 2")
   set_tests_properties(app_bad_scene_exit_2 PROPERTIES LABELS unit)

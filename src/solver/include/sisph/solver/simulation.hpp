@@ -3,6 +3,7 @@
 /// particle output and the run summary.
 #include <mpi.h>
 
+#include <array>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -20,6 +21,9 @@ struct RunOptions {
   std::filesystem::path out_dir;  ///< where outputs go; empty = write no files
   std::string command_line;       ///< for provenance
   bool progress = true;           ///< print progress lines (rank 0)
+  /// The resolved scene as YAML (scene_to_yaml): written to scene.resolved.yaml when the run
+  /// starts (after a restart's checks) and into every checkpoint; empty = neither.
+  std::string resolved_scene{};
 };
 
 /// Wall seconds spent in each phase of the step (this rank): the stages of the step
@@ -39,6 +43,13 @@ struct BoundaryCounts {
   long markers_in_solid_max = 0;       ///< most virtual markers inside another wall at one step
   long fluid_pockets_max = 0;          ///< most fluid particles in PPE pockets at one step
   long steps_with_fluid_pockets = 0;   ///< steps with any
+  /// Fluid removed outside a non-periodic side (domain.outflow: remove), at the migrations.
+  long fluid_removed = 0;
+  long fluid_removed_max = 0;                ///< most removed at one step
+  std::array<long, 6> fluid_removed_side{};  ///< by side: 2 k below axis k, 2 k + 1 above
+  long first_removal_step = -1;              ///< the step that removed the first, -1: none
+  double first_removal_time = 0.0;           ///< the time at its start [s]
+  int first_removal_side = -1;               ///< the side of the first (its smallest index)
 };
 
 /// Contact (scene `contact:`) over the run: sub-steps of the bodies' motion and the deepest
@@ -67,8 +78,11 @@ class Simulation {
 
   /// Advances one time step. Collective.
   void step();
-  /// Steps until the scene's end time, writing outputs; writes summary.json at the end.
+  /// Steps until the scene's end time, writing outputs; writes summary.json at the end. A stop
+  /// signal (install_signal_handlers) ends it after the step it arrived in, with a checkpoint.
   void run();
+  /// The signal that stopped run() early (the same on every rank), 0 if none.
+  [[nodiscard]] int stopped_by_signal() const;
 
   [[nodiscard]] double time() const;
   [[nodiscard]] long steps() const;
@@ -107,9 +121,14 @@ class Simulation {
   std::unique_ptr<Impl> impl_;
 };
 
-/// Installs a SIGUSR1 handler that asks every running Simulation to write a checkpoint at the end
-/// of its current step (the ranks agree by a reduction, so they write together).
-void install_checkpoint_signal_handler();
+/// Installs the signal handlers of a run (docs/reliability.md, "Signals"): SIGUSR1 asks every
+/// running Simulation to write a checkpoint at the end of its current step; SIGTERM, SIGINT and
+/// SIGHUP to stop there, after writing a checkpoint and summary.json (a second one ends the
+/// process at once). The ranks agree by a reduction once a step, so they act at the same step.
+/// Call after PetscInitialize (PETSc installs handlers of its own for some of these).
+void install_signal_handlers();
+/// "SIGTERM", "SIGINT", "SIGHUP", "SIGUSR1" (else "a signal").
+const char* signal_name(int sig);
 /// What the handler does: asks for a checkpoint at the end of the current step (this process).
 void request_checkpoint();
 
@@ -119,8 +138,9 @@ const char* version();
 const char* git_commit();
 
 /// Runs a scene to its end time with outputs in options.out_dir (dimension from the scene).
-/// With a `checkpoint`, continues that run instead.
-void run_scene(MPI_Comm comm, const Scene& scene, const RunOptions& options,
-               const std::filesystem::path& checkpoint = {});
+/// With a `checkpoint`, continues that run instead. Returns the stop signal that ended the run
+/// early (Simulation::stopped_by_signal), 0 when it reached its end.
+int run_scene(MPI_Comm comm, const Scene& scene, const RunOptions& options,
+              const std::filesystem::path& checkpoint = {});
 
 }  // namespace sisph
