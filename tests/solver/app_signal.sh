@@ -47,13 +47,15 @@ usr1_early)
   "$sisph" run "$scene" --out run $common --set time.end=0.1 >run.log 2>&1 &
   pid=$!
   # The first moment sisph (exec'd: not the shell forked for it, whose handlers are the
-  # shell's) catches any signal: the start of main, before MPI_Init.
+  # shell's) catches SIGUSR1: the start of main, before MPI_Init. Its own bit of SigCgt
+  # (signal 10: bit 9), not any: the sanitizers' runtime catches other signals before main.
   exe=$(readlink -f "$sisph")
   i=0
   while :; do
     if [ "$(readlink /proc/$pid/exe 2>/dev/null)" = "$exe" ]; then
       cgt=$(awk '/^SigCgt/ {print $2}' /proc/$pid/status 2>/dev/null)
-      [ -n "$cgt" ] && [ $((0x$cgt)) -ne 0 ] && break
+      low=${cgt#"${cgt%????}"}
+      [ -n "$low" ] && [ $(((0x$low >> 9) & 1)) -eq 1 ] && break
     fi
     i=$((i + 1))
     [ $i -lt 20000 ] || fail "the run never caught a signal"
